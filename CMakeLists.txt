@@ -1,0 +1,121 @@
+cmake_minimum_required(VERSION 3.16)
+project(tracked_planner LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo)
+endif()
+option(TRACKED_PLANNER_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
+if(TRACKED_PLANNER_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+set(ROS_COMPONENTS
+  roscpp std_msgs std_srvs geometry_msgs nav_msgs visualization_msgs sensor_msgs
+  actionlib actionlib_msgs tf2 tf2_ros tf2_eigen tf2_geometry_msgs rosbag message_generation)
+find_package(catkin REQUIRED COMPONENTS ${ROS_COMPONENTS})
+
+find_package(Eigen3 REQUIRED)
+find_package(Boost REQUIRED COMPONENTS system filesystem)
+find_package(octomap REQUIRED)
+find_package(ompl REQUIRED)
+find_package(PCL REQUIRED COMPONENTS common io filters features kdtree search surface)
+find_package(yaml-cpp REQUIRED)
+find_package(nlohmann_json REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(urdfdom REQUIRED)
+find_package(nanoflann REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(ODE REQUIRED IMPORTED_TARGET ode)
+find_package(benchmark QUIET)
+
+# ---------------------------------------------------------------------------------------------
+# Messages. Octomap.msg is octomap_msgs/Octomap verbatim (same MD5) so recorded bags play in.
+add_message_files(FILES Octomap.msg)
+generate_messages(DEPENDENCIES std_msgs)
+
+catkin_package(
+  INCLUDE_DIRS include
+  LIBRARIES tracked_planner_core
+  CATKIN_DEPENDS roscpp message_runtime std_msgs geometry_msgs nav_msgs visualization_msgs)
+
+# Debian packages no Python bindings for several message packages: generate them with genpy
+# from the .msg files Debian does ship, so rosservice/rostopic work on our types.
+include(cmake/python_msg_bindings.cmake)
+tp_python_msg_bindings(geometry_msgs nav_msgs visualization_msgs sensor_msgs std_srvs)
+
+# ---------------------------------------------------------------------------------------------
+# Core: one static library per module, all ROS-free; tracked_planner_core bundles them.
+set(TP_WARNINGS -Wall -Wextra -Wpedantic)
+set(TP_SYSTEM_INCLUDES
+  ${EIGEN3_INCLUDE_DIR} ${OCTOMAP_INCLUDE_DIRS} ${OMPL_INCLUDE_DIRS} ${PCL_INCLUDE_DIRS}
+  ${Boost_INCLUDE_DIRS} ${urdfdom_INCLUDE_DIRS})
+
+# tp_module(NAME DEPS...) builds src/core/NAME/*.cpp into tp_NAME when the module has sources.
+function(tp_module name)
+  file(GLOB srcs CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/core/${name}/*.cpp)
+  if(NOT srcs)
+    return()
+  endif()
+  add_library(tp_${name} STATIC ${srcs})
+  target_include_directories(tp_${name} PUBLIC ${PROJECT_SOURCE_DIR}/include)
+  target_include_directories(tp_${name} SYSTEM PUBLIC ${TP_SYSTEM_INCLUDES})
+  target_compile_options(tp_${name} PRIVATE ${TP_WARNINGS})
+  target_link_libraries(tp_${name} PUBLIC ${ARGN})
+  set(TP_MODULES ${TP_MODULES} tp_${name} PARENT_SCOPE)
+endfunction()
+
+set(TP_MODULES "")
+tp_module(common)
+tp_module(terrain tp_common ${OCTOMAP_LIBRARIES} ${PCL_COMMON_LIBRARIES} ${PCL_IO_LIBRARIES}
+          ${PCL_FILTERS_LIBRARIES})
+tp_module(traversability tp_terrain ${PCL_FEATURES_LIBRARIES} ${PCL_KDTREE_LIBRARIES}
+          ${PCL_SEARCH_LIBRARIES} yaml-cpp nanoflann::nanoflann)
+tp_module(physics tp_terrain PkgConfig::ODE yaml-cpp ${urdfdom_LIBRARIES})
+tp_module(planning tp_physics tp_traversability ${OMPL_LIBRARIES} nlohmann_json::nlohmann_json)
+
+add_library(tracked_planner_core INTERFACE)
+target_link_libraries(tracked_planner_core INTERFACE ${TP_MODULES})
+
+# ---------------------------------------------------------------------------------------------
+# Entry points: main() only; subcommands live in src/cli.
+file(GLOB TP_CLI_SOURCES CONFIGURE_DEPENDS src/cli/*.cpp)
+add_executable(tracked_planner_cli src/tools/tracked_planner_cli.cpp ${TP_CLI_SOURCES})
+target_include_directories(tracked_planner_cli PRIVATE src)
+target_compile_options(tracked_planner_cli PRIVATE ${TP_WARNINGS})
+target_link_libraries(tracked_planner_cli tracked_planner_core CLI11::CLI11
+                      nlohmann_json::nlohmann_json)
+
+# ---------------------------------------------------------------------------------------------
+# Tests: one gtest executable per core module (test/unit/NAME/*.cpp), rostests in test/ros.
+if(CATKIN_ENABLE_TESTING)
+  foreach(module terrain traversability physics planning)
+    file(GLOB test_srcs CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/test/unit/${module}/*.cpp)
+    if(test_srcs AND TARGET tp_${module})
+      catkin_add_gtest(test_${module} ${test_srcs} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+      target_compile_options(test_${module} PRIVATE ${TP_WARNINGS})
+      target_compile_definitions(test_${module} PRIVATE
+        TP_SOURCE_DIR="${PROJECT_SOURCE_DIR}" TP_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")
+      target_link_libraries(test_${module} tp_${module} tracked_planner_core)
+    endif()
+  endforeach()
+endif()
+
+# ---------------------------------------------------------------------------------------------
+# Benchmarks (bench/NAME/*.cpp -> bench_NAME); built on demand by `make bench-*`.
+foreach(bench physics heuristic planner)
+  file(GLOB bench_srcs CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/bench/${bench}/*.cpp)
+  if(bench_srcs AND benchmark_FOUND)
+    add_executable(bench_${bench} EXCLUDE_FROM_ALL ${bench_srcs})
+    target_compile_options(bench_${bench} PRIVATE ${TP_WARNINGS})
+    target_compile_definitions(bench_${bench} PRIVATE
+      TP_SOURCE_DIR="${PROJECT_SOURCE_DIR}" TP_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")
+    target_link_libraries(bench_${bench} tracked_planner_core benchmark::benchmark
+                          nlohmann_json::nlohmann_json)
+  endif()
+endforeach()

@@ -1,0 +1,89 @@
+# tracked_planner: every set-up step lives here, so a fresh Debian 12 machine needs only
+# `make demo` or `make test`.
+SHELL := /bin/bash
+.SHELLFLAGS := -eo pipefail -c
+ROOT := $(abspath $(dir $(lastword $(MAKEFILE_LIST))))
+WS ?= $(ROOT)/.catkin_ws
+override WS := $(abspath $(WS))
+JOBS ?= 2
+BUILD_TYPE ?= RelWithDebInfo
+# catkin and rostest need Debian's python, not the pyenv one first on PATH.
+export PATH := /usr/bin:$(PATH)
+SUDO := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
+CMAKE_ARGS := -DPYTHON_EXECUTABLE=/usr/bin/python3 -DCMAKE_BUILD_TYPE=$(BUILD_TYPE) \
+              -DCMAKE_EXPORT_COMPILE_COMMANDS=ON $(EXTRA_CMAKE_ARGS)
+SETUP := source $(WS)/devel/setup.bash
+CLI := $(WS)/devel/lib/tracked_planner/tracked_planner_cli
+
+APT_PACKAGES := \
+  ros-core-dev catkin python3-catkin-pkg ros-cmake-modules libroscpp-dev libtf2-dev \
+  libtf2-ros-dev libtf2-eigen-dev libtf2-geometry-msgs-dev libgeometry-msgs-dev libnav-msgs-dev \
+  libvisualization-msgs-dev libsensor-msgs-dev libstd-msgs-dev libstd-srvs-dev \
+  ros-message-generation ros-message-runtime libactionlib-dev libactionlib-msgs-dev \
+  python3-actionlib librostest-dev python3-rostest python3-rosbag librosbag-dev \
+  python3-rosservice python3-rostopic python3-rosmsg python3-roslaunch rosbash rosout \
+  python3-genpy python3-genmsg ros-robot-state-publisher liburdf-dev liburdfdom-dev \
+  libompl-dev libode-dev liboctomap-dev octomap-tools libpcl-dev libeigen3-dev \
+  libyaml-cpp-dev nlohmann-json3-dev libcli11-dev libgtest-dev libbenchmark-dev \
+  libnanoflann-dev libboost-graph-dev python3-matplotlib python3-numpy clang-format
+VIEWER_PACKAGES := rviz xvfb imagemagick
+
+.PHONY: all deps deps-viewer ws build target test demo format format-check clean
+
+all: build
+
+# Installs only what is missing; apt-get update runs at most once per machine state.
+define apt_install
+	@missing=$$(dpkg-query -W -f='$${Package} $${Status}\n' $(1) 2>/dev/null \
+	  | awk '$$NF != "installed" {print $$1}'; \
+	  for p in $(1); do dpkg-query -W $$p >/dev/null 2>&1 || echo $$p; done); \
+	missing=$$(echo $$missing | tr ' ' '\n' | sort -u | tr '\n' ' '); \
+	if [ -n "$${missing// /}" ]; then \
+	  echo "installing: $$missing"; \
+	  $(SUDO) apt-get update -qq; \
+	  DEBIAN_FRONTEND=noninteractive $(SUDO) apt-get install -y -qq --no-install-recommends $$missing; \
+	fi
+endef
+
+deps:
+	$(call apt_install,$(APT_PACKAGES))
+
+deps-viewer: deps
+	$(call apt_install,$(VIEWER_PACKAGES))
+
+ws:
+	@mkdir -p $(WS)/src
+	@ln -sfn $(ROOT) $(WS)/src/tracked_planner
+
+build: deps ws
+	cd $(WS) && catkin_make $(CMAKE_ARGS) -j$(JOBS)
+	@ln -sfn $(WS)/build/compile_commands.json $(ROOT)/compile_commands.json
+
+# Builds one CMake target, e.g. `make target T=test_terrain WS=.ws_mine`.
+target: deps ws
+	cd $(WS) && catkin_make $(CMAKE_ARGS) -j$(JOBS) $(T)
+
+test: build
+	rm -rf $(WS)/build/test_results
+	cd $(WS) && catkin_make $(CMAKE_ARGS) -j$(JOBS) tests
+	cd $(WS) && catkin_make $(CMAKE_ARGS) -j1 run_tests | tee $(WS)/run_tests.log | grep -E '^\[( +OK|  FAILED|  PASSED|  SKIPPED|==========)|^SKIP|error|Error' || true
+	@$(SETUP) && bash $(ROOT)/scripts/test_summary.sh $(WS)/build/test_results
+
+demo: build
+	@mkdir -p $(ROOT)/demo_out
+	@$(SETUP) && rosrun tracked_planner tracked_planner_cli convert --in builtin:rescue \
+	  --out $(ROOT)/demo_out/map.bt --json > $(ROOT)/demo_out/map.json
+	@/usr/bin/python3 -c "import json; m = json.load(open('$(ROOT)/demo_out/map.json')); \
+	  print('demo: builtin:rescue -> demo_out/map.bt: %d occupied leaves at %.2f m, bounds %s, %.1f MiB' \
+	  % (m['occupied_leaves'], m['resolution'], m['bounds'], m['memory_bytes'] / 2**20))"
+
+format:
+	find $(ROOT)/include $(ROOT)/src $(ROOT)/test $(ROOT)/bench \( -name '*.cpp' -o -name '*.h' \) \
+	  -print0 | xargs -0 -r clang-format -i
+
+format-check:
+	find $(ROOT)/include $(ROOT)/src $(ROOT)/test $(ROOT)/bench \( -name '*.cpp' -o -name '*.h' \) \
+	  -print0 | xargs -0 -r clang-format --dry-run -Werror
+
+clean:
+	rm -rf $(ROOT)/.catkin_ws $(ROOT)/.ws_* $(ROOT)/demo_out $(ROOT)/compile_commands.json

@@ -1,0 +1,49 @@
+#include "cli/cli_parsing.h"
+
+#include <cmath>
+#include <iostream>
+#include <sstream>
+
+#include "tracked_planner/common/status.h"
+
+namespace tracked_planner::cli {
+
+std::vector<double> parseNumbers(const std::string& text, std::size_t count,
+                                 const std::string& what, bool optional_last) {
+  std::vector<double> values;
+  std::stringstream in(text);
+  std::string item;
+  while (std::getline(in, item, ',')) {
+    std::size_t used = 0;
+    double v = 0.0;
+    try {
+      v = std::stod(item, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (used == 0 || item.find_first_not_of(" \t", used) != std::string::npos || !std::isfinite(v)) {
+      throw Error(Status::kInvalidInput, what + ": '" + item + "' is not a finite number");
+    }
+    values.push_back(v);
+  }
+  const bool ok = values.size() == count || (optional_last && values.size() + 1 == count);
+  if (!ok) {
+    throw Error(Status::kInvalidInput, what + ": expected " + std::to_string(count) +
+                                           " comma-separated numbers, got '" + text + "'");
+  }
+  return values;
+}
+
+nlohmann::json toJson(const terrain::MapSummary& s) {
+  return {{"resolution", s.resolution},
+          {"bounds", {{"min", {s.min.x(), s.min.y(), s.min.z()}},
+                      {"max", {s.max.x(), s.max.y(), s.max.z()}}}},
+          {"occupied_leaves", s.occupied_leaves},
+          {"occupied_voxels", s.occupied_voxels},
+          {"nodes", s.nodes},
+          {"memory_bytes", s.memory_bytes}};
+}
+
+void printJson(const nlohmann::json& value) { std::cout << value.dump(2) << std::endl; }
+
+}  // namespace tracked_planner::cli

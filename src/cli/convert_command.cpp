@@ -1,0 +1,71 @@
+#include <iostream>
+#include <memory>
+#include <string>
+
+#include "cli/cli_parsing.h"
+#include "cli/commands.h"
+#include "tracked_planner/terrain/map_loader.h"
+#include "tracked_planner/terrain/map_summary.h"
+#include "tracked_planner/terrain/octree_io.h"
+
+namespace tracked_planner::cli {
+namespace {
+
+struct ConvertArgs {
+  std::string in;
+  std::string out;
+  double resolution = 0.05;
+  double scale = 1.0;
+  std::string translate = "0,0,0";
+  double voxel_filter = 0.0;
+  bool json = false;
+};
+
+void runConvert(const ConvertArgs& args) {
+  terrain::MapLoadOptions options;
+  options.resolution = args.resolution;
+  options.scale = args.scale;
+  const auto t = parseNumbers(args.translate, 3, "--translate");
+  options.translate = Eigen::Vector3d(t[0], t[1], t[2]);
+  options.voxel_filter = args.voxel_filter;
+  const auto tree = terrain::loadMap(args.in, options);
+  if (!args.out.empty()) terrain::writeOctreeFile(*tree, args.out);
+  const terrain::MapSummary summary = terrain::summarizeMap(*tree);
+  if (args.json) {
+    auto j = toJson(summary);
+    j["status"] = "ok";
+    j["input"] = args.in;
+    j["output"] = args.out.empty() ? nlohmann::json(nullptr) : nlohmann::json(args.out);
+    printJson(j);
+  } else {
+    std::cout << args.in << " -> " << (args.out.empty() ? "(not written)" : args.out) << ": "
+              << summary.occupied_leaves << " occupied leaves at " << summary.resolution
+              << " m, " << summary.memory_bytes << " bytes\n";
+  }
+}
+
+}  // namespace
+
+void registerConvertCommand(CLI::App& app) {
+  auto args = std::make_shared<ConvertArgs>();
+  CLI::App* cmd = app.add_subcommand(
+      "convert", "Convert a point cloud (.pcd/.ply), mesh (.stl), octree (.bt/.ot) or builtin:NAME "
+                 "to an OctoMap and summarise it");
+  cmd->add_option("--in", args->in, "input file or builtin:NAME[:k=v,...]")->required();
+  cmd->add_option("--out", args->out, "output octree (.bt or .ot); omit to only summarise");
+  cmd->add_option("--resolution", args->resolution,
+                  "voxel size in m for clouds, meshes and builtin worlds")
+      ->capture_default_str();
+  cmd->add_option("--scale", args->scale, "scale applied to clouds and meshes")
+      ->capture_default_str();
+  cmd->add_option("--translate", args->translate,
+                  "x,y,z translation applied after scaling to clouds and meshes")
+      ->capture_default_str();
+  cmd->add_option("--voxel-filter", args->voxel_filter,
+                  "PCL voxel-grid leaf (m) applied to clouds first; 0 = off")
+      ->capture_default_str();
+  cmd->add_flag("--json", args->json, "print a JSON summary on stdout");
+  cmd->callback([args] { runConvert(*args); });
+}
+
+}  // namespace tracked_planner::cli

@@ -1,0 +1,196 @@
+#include "tracked_planner/terrain/builtin_worlds.h"
+
+#include <cmath>
+#include <cstdint>
+#include <functional>
+#include <map>
+#include <random>
+
+#include "tracked_planner/common/status.h"
+#include "tracked_planner/terrain/height_map_builder.h"
+#include "tracked_planner/terrain/world_spec.h"
+
+namespace tracked_planner::terrain {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kFeatureX = 2.0;  // every feature begins here (convention)
+constexpr double kGoalX = 5.0;
+
+double deg2rad(double deg) { return deg * kPi / 180.0; }
+
+void requireRange(const WorldSpec& spec, const std::string& key, double value, double lo,
+                  double hi) {
+  if (value < lo || value > hi) {
+    throw Error(Status::kInvalidInput, "builtin world '" + spec.name() + "': " + key + " = " +
+                                           std::to_string(value) + " is outside [" +
+                                           std::to_string(lo) + ", " + std::to_string(hi) + "]");
+  }
+}
+
+// Uniform in [lo, hi) from the raw engine output: std distributions differ between standard
+// libraries, the engine's sequence does not, so worlds are identical everywhere.
+double uniform(std::mt19937& rng, double lo, double hi) {
+  return lo + (hi - lo) * (static_cast<double>(rng()) / 4294967296.0);
+}
+
+// Scatters seeded rotated blocks over a rectangle, on top of whatever is there.
+void scatterRubble(HeightMapBuilder& map, std::uint32_t seed, double density, double x0,
+                   double x1, double y0, double y1, double base, double max_height) {
+  std::mt19937 rng(seed);
+  const double mean_area = 0.3 * 0.3;
+  const int count = static_cast<int>(std::round(density * (x1 - x0) * (y1 - y0) / mean_area));
+  for (int n = 0; n < count; ++n) {
+    const double cx = uniform(rng, x0, x1);
+    const double cy = uniform(rng, y0, y1);
+    const double hx = uniform(rng, 0.08, 0.25);
+    const double hy = uniform(rng, 0.08, 0.25);
+    const double yaw = uniform(rng, 0.0, kPi);
+    const double height = base + uniform(rng, 0.03, max_height);
+    const double c = std::cos(yaw);
+    const double s = std::sin(yaw);
+    map.raise(
+        [=](double x, double y) {
+          const double dx = x - cx;
+          const double dy = y - cy;
+          return std::abs(c * dx + s * dy) <= hx && std::abs(-s * dx + c * dy) <= hy;
+        },
+        [=](double, double) { return height; });
+  }
+}
+
+struct Extent {
+  double x_min, x_max, y_min, y_max;
+};
+
+Extent readExtent(WorldSpec& spec, double default_x_max) {
+  Extent e{spec.get("xmin", -3.0), spec.get("xmax", default_x_max), spec.get("ymin", -4.0),
+           spec.get("ymax", 4.0)};
+  if (!(e.x_min <= -1.0 && e.x_max >= kGoalX + 1.0 && e.y_min <= -2.0 && e.y_max >= 2.0)) {
+    throw Error(Status::kInvalidInput, "builtin world '" + spec.name() +
+                                           "': extent must contain x in [-1, 6], y in [-2, 2]");
+  }
+  if (e.x_max - e.x_min > 200.0 || e.y_max - e.y_min > 200.0) {
+    throw Error(Status::kInvalidInput,
+                "builtin world '" + spec.name() + "': extent is larger than 200 m");
+  }
+  return e;
+}
+
+using Generator = std::function<void(WorldSpec&, HeightMapBuilder&)>;
+
+const std::map<std::string, Generator>& generators() {
+  static const std::map<std::string, Generator> table{
+      {"flat", [](WorldSpec&, HeightMapBuilder&) {}},
+      {"step",
+       [](WorldSpec& spec, HeightMapBuilder& map) {
+         const double h = spec.get("h", 0.15);
+         requireRange(spec, "h", h, 0.0, 3.0);
+         map.raiseBox(kFeatureX, 1e9, -1e9, 1e9, h);
+       }},
+      {"stairs",
+       [](WorldSpec& spec, HeightMapBuilder& map) {
+         const double n = spec.get("n", 4);
+         const double rise = spec.get("rise", 0.12);
+         const double run = spec.get("run", 0.3);
+         requireRange(spec, "n", n, 1, 50);
+         requireRange(spec, "rise", rise, 0.0, 1.0);
+         requireRange(spec, "run", run, 0.05, 3.0);
+         for (int k = 0; k < static_cast<int>(n); ++k) {
+           map.raiseBox(kFeatureX + k * run, 1e9, -1e9, 1e9, (k + 1) * rise);
+         }
+       }},
+      {"ramp",
+       [](WorldSpec& spec, HeightMapBuilder& map) {
+         const double angle = deg2rad(spec.get("angle", 20.0));
+         const double length = spec.get("length", 2.0);
+         requireRange(spec, "angle", angle, 0.0, deg2rad(80.0));
+         requireRange(spec, "length", length, 0.1, 50.0);
+         const double run = length * std::cos(angle);
+         const double top = length * std::sin(angle);
+         map.raise([=](double x, double) { return x >= kFeatureX; },
+                   [=](double x, double) {
+                     return x >= kFeatureX + run ? top : (x - kFeatureX) * std::tan(angle);
+                   });
+       }},
+      {"rubble",
+       [](WorldSpec& spec, HeightMapBuilder& map) {
+         const double seed = spec.get("seed", 1);
+         const double density = spec.get("density", 0.35);
+         requireRange(spec, "seed", seed, 0, 4294967295.0);
+         requireRange(spec, "density", density, 0.0, 3.0);
+         scatterRubble(map, static_cast<std::uint32_t>(seed), density, kFeatureX, 4.5, -2.5,
+                       2.5, 0.0, 0.15);
+       }},
+      {"two_level",
+       [](WorldSpec& spec, HeightMapBuilder& map) {
+         const double height = spec.get("height", 1.0);
+         const double angle = deg2rad(spec.get("angle", 20.0));
+         requireRange(spec, "height", height, 0.6, 5.0);
+         requireRange(spec, "angle", angle, deg2rad(5.0), deg2rad(60.0));
+         const double top_x = kFeatureX + height / std::tan(angle);
+         if (top_x > kGoalX - 0.2) {
+           throw Error(Status::kInvalidInput,
+                       "builtin world 'two_level': the ramp must end before x = 4.8 m");
+         }
+         // A ramp 4 m wide up to an upper floor 0.2 m thick with open ground beneath it.
+         map.raise([=](double x, double y) { return x >= kFeatureX && x < top_x + 0.05 &&
+                                                    std::abs(y) < 2.0; },
+                   [=](double x, double) { return std::min(height, (x - kFeatureX) * std::tan(angle)); });
+         map.addSlab(Eigen::Vector3d(top_x, -1e9, height - 0.2), Eigen::Vector3d(1e9, 1e9, height));
+       }},
+      {"rescue",
+       [](WorldSpec& spec, HeightMapBuilder& map) {
+         const double seed = spec.get("seed", 7);
+         requireRange(spec, "seed", seed, 0, 4294967295.0);
+         // A 14 degree ramp 2.4 m wide up to a 0.3 m platform walled everywhere else, a
+         // 0.1 m step, three stairs of 0.1 m and a rubble field on the top platform.
+         const double ramp_angle = deg2rad(14.0);
+         const double ramp_end = 3.2;
+         map.raise([=](double x, double y) { return x >= kFeatureX && x < ramp_end && std::abs(y) < 1.2; },
+                   [=](double x, double) { return (x - kFeatureX) * std::tan(ramp_angle); });
+         map.raiseBox(ramp_end, 1e9, -1e9, 1e9, 0.3);
+         map.raiseBox(4.4, 1e9, -1e9, 1e9, 0.4);
+         for (int k = 0; k < 3; ++k) map.raiseBox(6.0 + 0.3 * k, 1e9, -1e9, 1e9, 0.5 + 0.1 * k);
+         scatterRubble(map, static_cast<std::uint32_t>(seed), 0.3, 7.3, 8.8, -2.5, 2.5, 0.7, 0.12);
+       }},
+  };
+  return table;
+}
+
+}  // namespace
+
+std::vector<std::string> builtinWorldNames() {
+  std::vector<std::string> names;
+  for (const auto& [name, gen] : generators()) names.push_back(name);
+  return names;
+}
+
+BuiltinWorld makeBuiltinWorld(const std::string& text, double resolution) {
+  if (!std::isfinite(resolution) || resolution <= 0.0) {
+    throw Error(Status::kInvalidInput,
+                "resolution must be finite and positive, got " + std::to_string(resolution));
+  }
+  WorldSpec spec(text);
+  const auto it = generators().find(spec.name());
+  if (it == generators().end()) {
+    std::string known;
+    for (const auto& name : builtinWorldNames()) known += (known.empty() ? "" : ", ") + name;
+    throw Error(Status::kInvalidInput,
+                "unknown builtin world '" + spec.name() + "' (known: " + known + ")");
+  }
+  const Extent e = readExtent(spec, spec.name() == "flat" ? 13.0 : 10.0);
+  const double thickness = spec.get("thickness", 0.2);
+  requireRange(spec, "thickness", thickness, resolution, 5.0);
+  HeightMapBuilder map(resolution, e.x_min, e.x_max, e.y_min, e.y_max, thickness);
+  it->second(spec, map);
+  spec.rejectUnknown();
+
+  BuiltinWorld world;
+  world.tree = map.build();
+  world.start = Eigen::Vector4d(0.0, 0.0, map.topAt(0.0, 0.0), 0.0);
+  world.goal = Eigen::Vector3d(kGoalX, 0.0, map.topAt(kGoalX, 0.0));
+  return world;
+}
+
+}  // namespace tracked_planner::terrain

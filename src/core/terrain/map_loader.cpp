@@ -1,0 +1,35 @@
+#include "tracked_planner/terrain/map_loader.h"
+
+#include <sys/stat.h>
+
+#include "tracked_planner/common/status.h"
+#include "tracked_planner/terrain/builtin_worlds.h"
+#include "tracked_planner/terrain/mesh_voxelizer.h"
+#include "tracked_planner/terrain/octree_io.h"
+#include "tracked_planner/terrain/path_utils.h"
+#include "tracked_planner/terrain/point_cloud_loader.h"
+
+namespace tracked_planner::terrain {
+
+namespace {
+constexpr const char* kBuiltinPrefix = "builtin:";
+}
+
+std::shared_ptr<octomap::OcTree> loadMap(const std::string& source, const MapLoadOptions& options) {
+  if (source.rfind(kBuiltinPrefix, 0) == 0) {
+    return makeBuiltinWorld(source.substr(std::string(kBuiltinPrefix).size()), options.resolution)
+        .tree;
+  }
+  struct stat info {};
+  if (stat(source.c_str(), &info) != 0 || !S_ISREG(info.st_mode)) {
+    throw Error(Status::kInvalidInput, source + ": no such file");
+  }
+  const std::string ext = lowerExtension(source);
+  if (ext == ".bt" || ext == ".ot") return readOctreeFile(source);
+  if (ext == ".pcd" || ext == ".ply") return loadPointCloud(source, options);
+  if (ext == ".stl") return loadMesh(source, options);
+  throw Error(Status::kInvalidInput,
+              source + ": unknown map format '" + ext + "' (use .bt, .ot, .pcd, .ply, .stl or builtin:NAME)");
+}
+
+}  // namespace tracked_planner::terrain
