@@ -15,6 +15,11 @@ if(TRACKED_PLANNER_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
+# The workspace links the repo's entries one by one; resolve the real repo for ../shared.
+get_filename_component(TP_REPO_DIR ${PROJECT_SOURCE_DIR}/package.xml REALPATH)
+get_filename_component(TP_REPO_DIR ${TP_REPO_DIR} DIRECTORY)
+set(TP_SHARED_DATA_DIR ${TP_REPO_DIR}/../shared/data)
+
 set(ROS_COMPONENTS
   roscpp std_msgs std_srvs geometry_msgs nav_msgs visualization_msgs sensor_msgs
   actionlib actionlib_msgs tf2 tf2_ros tf2_eigen tf2_geometry_msgs rosbag message_generation)
@@ -97,13 +102,23 @@ if(CATKIN_ENABLE_TESTING)
   foreach(module terrain traversability physics planning)
     file(GLOB test_srcs CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/test/unit/${module}/*.cpp)
     if(test_srcs AND TARGET tp_${module})
-      catkin_add_gtest(test_${module} ${test_srcs} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+      catkin_add_gtest(test_${module} ${test_srcs} WORKING_DIRECTORY ${TP_REPO_DIR})
       target_compile_options(test_${module} PRIVATE ${TP_WARNINGS})
       target_compile_definitions(test_${module} PRIVATE
-        TP_SOURCE_DIR="${PROJECT_SOURCE_DIR}" TP_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")
-      target_link_libraries(test_${module} tp_${module} tracked_planner_core)
+        TP_SOURCE_DIR="${TP_REPO_DIR}" TP_SHARED_DATA_DIR="${TP_SHARED_DATA_DIR}")
+      target_link_libraries(test_${module} tp_${module} gtest_main)
     endif()
   endforeach()
+  # The CLI is tested as users run it: a child process, its exit code and its streams.
+  file(GLOB cli_test_srcs CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/test/cli/*.cpp)
+  if(cli_test_srcs)
+    catkin_add_gtest(test_cli ${cli_test_srcs} WORKING_DIRECTORY ${TP_REPO_DIR})
+    target_compile_options(test_cli PRIVATE ${TP_WARNINGS})
+    target_compile_definitions(test_cli PRIVATE TP_CLI_PATH="$<TARGET_FILE:tracked_planner_cli>"
+      TP_SHARED_DATA_DIR="${TP_SHARED_DATA_DIR}")
+    target_link_libraries(test_cli nlohmann_json::nlohmann_json gtest_main)
+    add_dependencies(test_cli tracked_planner_cli)
+  endif()
 endif()
 
 # ---------------------------------------------------------------------------------------------
@@ -114,7 +129,7 @@ foreach(bench physics heuristic planner)
     add_executable(bench_${bench} EXCLUDE_FROM_ALL ${bench_srcs})
     target_compile_options(bench_${bench} PRIVATE ${TP_WARNINGS})
     target_compile_definitions(bench_${bench} PRIVATE
-      TP_SOURCE_DIR="${PROJECT_SOURCE_DIR}" TP_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")
+      TP_SOURCE_DIR="${TP_REPO_DIR}" TP_SHARED_DATA_DIR="${TP_SHARED_DATA_DIR}")
     target_link_libraries(bench_${bench} tracked_planner_core benchmark::benchmark
                           nlohmann_json::nlohmann_json)
   endif()

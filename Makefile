@@ -51,9 +51,14 @@ deps:
 deps-viewer: deps
 	$(call apt_install,$(VIEWER_PACKAGES))
 
+# The package in the workspace is a folder of links to the repo's top-level entries (not one
+# link to the repo, which contains the workspace: `rosrun`'s find would loop through it).
+PKG_LINK_DIR := $(WS)/src/tracked_planner
 ws:
-	@mkdir -p $(WS)/src
-	@ln -sfn $(ROOT) $(WS)/src/tracked_planner
+	@[ ! -L $(PKG_LINK_DIR) ] || rm $(PKG_LINK_DIR)
+	@mkdir -p $(PKG_LINK_DIR)
+	@for entry in $(ROOT)/*; do ln -sfn $$entry $(PKG_LINK_DIR)/; done
+	@find $(PKG_LINK_DIR) -maxdepth 1 -xtype l -delete
 
 build: deps ws
 	cd $(WS) && catkin_make $(CMAKE_ARGS) -j$(JOBS)

@@ -84,11 +84,17 @@ std::shared_ptr<octomap::OcTree> HeightMapBuilder::build() const {
            lastIndexBelow(top(i, j), resolution_));
     }
   }
+  // Slabs are clipped to the grid, so "to the end of the world" may be given as 1e9.
+  auto clip = [](double v, double lo, double hi) { return std::min(std::max(v, lo), hi); };
+  const double x_lo = i0_ * resolution_, x_hi = (i0_ + nx_) * resolution_;
+  const double y_lo = j0_ * resolution_, y_hi = (j0_ + ny_) * resolution_;
   for (const auto& [lo, hi] : slabs_) {
-    for (int j = firstIndexAbove(lo.y(), resolution_); j <= lastIndexBelow(hi.y(), resolution_);
-         ++j) {
-      for (int i = firstIndexAbove(lo.x(), resolution_);
-           i <= lastIndexBelow(hi.x(), resolution_); ++i) {
+    const int i_first = firstIndexAbove(clip(lo.x(), x_lo, x_hi), resolution_);
+    const int i_last = lastIndexBelow(clip(hi.x(), x_lo, x_hi), resolution_);
+    const int j_first = firstIndexAbove(clip(lo.y(), y_lo, y_hi), resolution_);
+    const int j_last = lastIndexBelow(clip(hi.y(), y_lo, y_hi), resolution_);
+    for (int j = j_first; j <= j_last; ++j) {
+      for (int i = i_first; i <= i_last; ++i) {
         fill(i, j, firstIndexAbove(lo.z(), resolution_), lastIndexBelow(hi.z(), resolution_));
       }
     }

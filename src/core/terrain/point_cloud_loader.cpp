@@ -1,6 +1,8 @@
 #include "tracked_planner/terrain/point_cloud_loader.h"
 
 #include <cmath>
+#include <cstdint>
+#include <fstream>
 
 #include <pcl/common/io.h>
 #include <pcl/console/print.h>
@@ -14,6 +16,41 @@
 #include "tracked_planner/terrain/voxel_insert.h"
 
 namespace tracked_planner::terrain {
+namespace {
+
+[[noreturn]] void fail(const std::string& path, const std::string& why) {
+  throw Error(Status::kInvalidInput, path + ": " + why);
+}
+
+// PCL 1.13 dereferences an empty mapping when a PCD header announces no points (an empty or
+// text file parses as such), so the header is checked before PCL reads the data.
+void checkPcdHeader(const std::string& path) {
+  pcl::PCLPointCloud2 header;
+  Eigen::Vector4f origin;
+  Eigen::Quaternionf orientation;
+  int version = 0;
+  int data_type = 0;
+  unsigned int data_index = 0;
+  pcl::PCDReader reader;
+  if (reader.readHeader(path, header, origin, orientation, version, data_type, data_index) < 0) {
+    fail(path, "malformed PCD header");
+  }
+  if (static_cast<std::uint64_t>(header.width) * header.height == 0) {
+    fail(path, "point cloud is empty (the PCD header announces no points)");
+  }
+  for (const char* axis : {"x", "y", "z"}) {
+    if (pcl::getFieldIndex(header, axis) < 0) fail(path, std::string("PCD has no field ") + axis);
+  }
+}
+
+// Rejects files that are not PLY before PCL's parser sees them.
+void checkPlyMagic(const std::string& path) {
+  std::ifstream file(path, std::ios::binary);
+  std::string magic;
+  if (!std::getline(file, magic) || magic.rfind("ply", 0) != 0) fail(path, "not a PLY file");
+}
+
+}  // namespace
 
 std::shared_ptr<octomap::OcTree> loadPointCloud(const std::string& path,
                                                 const MapLoadOptions& options) {
@@ -25,16 +62,18 @@ std::shared_ptr<octomap::OcTree> loadPointCloud(const std::string& path,
   int rc = -1;
   try {
     if (ext == ".pcd") {
+      checkPcdHeader(path);
       rc = pcl::io::loadPCDFile(path, cloud);
     } else if (ext == ".ply") {
+      checkPlyMagic(path);
       rc = pcl::io::loadPLYFile(path, cloud);
     } else {
-      throw Error(Status::kInvalidInput, path + ": not a point cloud (.pcd or .ply)");
+      fail(path, "not a point cloud (.pcd or .ply)");
     }
   } catch (const pcl::PCLException& e) {
-    throw Error(Status::kInvalidInput, path + ": cannot read point cloud: " + e.what());
+    fail(path, std::string("cannot read point cloud: ") + e.what());
   }
-  if (rc < 0) throw Error(Status::kInvalidInput, path + ": cannot read point cloud");
+  if (rc < 0) fail(path, "cannot read point cloud");
 
   pcl::PointCloud<pcl::PointXYZ>::Ptr finite(new pcl::PointCloud<pcl::PointXYZ>);
   finite->reserve(cloud.size());
@@ -42,8 +81,7 @@ std::shared_ptr<octomap::OcTree> loadPointCloud(const std::string& path,
     if (std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z)) finite->push_back(p);
   }
   if (finite->empty()) {
-    throw Error(Status::kInvalidInput, path + ": point cloud has no finite point (" +
-                                           std::to_string(cloud.size()) + " points read)");
+    fail(path, "point cloud has no finite point (" + std::to_string(cloud.size()) + " read)");
   }
   if (options.voxel_filter > 0.0) {
     pcl::VoxelGrid<pcl::PointXYZ> grid;
