@@ -88,6 +88,16 @@ add_library(tracked_planner_core INTERFACE)
 target_link_libraries(tracked_planner_core INTERFACE ${TP_MODULES})
 
 # ---------------------------------------------------------------------------------------------
+# ROS layer: translates between ROS and the core.
+file(GLOB TP_ROS_SOURCES CONFIGURE_DEPENDS src/ros/*.cpp)
+add_library(tracked_planner_ros ${TP_ROS_SOURCES})
+target_include_directories(tracked_planner_ros PUBLIC include ${CATKIN_DEVEL_PREFIX}/include)
+target_include_directories(tracked_planner_ros SYSTEM PUBLIC ${catkin_INCLUDE_DIRS})
+target_compile_options(tracked_planner_ros PRIVATE ${TP_WARNINGS})
+target_link_libraries(tracked_planner_ros tracked_planner_core ${catkin_LIBRARIES})
+add_dependencies(tracked_planner_ros ${PROJECT_NAME}_generate_messages_cpp)
+
+# ---------------------------------------------------------------------------------------------
 # Entry points: main() only; subcommands live in src/cli.
 file(GLOB TP_CLI_SOURCES CONFIGURE_DEPENDS src/cli/*.cpp)
 add_executable(tracked_planner_cli src/tools/tracked_planner_cli.cpp ${TP_CLI_SOURCES})
@@ -109,6 +119,16 @@ if(CATKIN_ENABLE_TESTING)
       target_link_libraries(test_${module} tp_${module} gtest_main)
     endif()
   endforeach()
+  # ROS wiring without a master: message traits, wire round trips, generated Python modules.
+  file(GLOB ros_test_srcs CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/test/ros/*_test.cpp)
+  if(ros_test_srcs)
+    catkin_add_gtest(test_ros_messages ${ros_test_srcs})
+    target_compile_options(test_ros_messages PRIVATE ${TP_WARNINGS})
+    target_compile_definitions(test_ros_messages PRIVATE
+      TP_DEVEL_PYTHON_DIR="${CATKIN_DEVEL_PREFIX}/${CATKIN_GLOBAL_PYTHON_DESTINATION}")
+    target_link_libraries(test_ros_messages tracked_planner_ros gtest_main)
+    add_dependencies(test_ros_messages tp_python_msg_bindings ${PROJECT_NAME}_generate_messages)
+  endif()
   # The CLI is tested as users run it: a child process, its exit code and its streams.
   file(GLOB cli_test_srcs CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/test/cli/*.cpp)
   if(cli_test_srcs)

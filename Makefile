@@ -79,8 +79,10 @@ demo: build
 	@$(SETUP) && rosrun tracked_planner tracked_planner_cli convert --in builtin:rescue \
 	  --out $(ROOT)/demo_out/map.bt --json > $(ROOT)/demo_out/map.json
 	@/usr/bin/python3 -c "import json; m = json.load(open('$(ROOT)/demo_out/map.json')); \
-	  print('demo: builtin:rescue -> demo_out/map.bt: %d occupied leaves at %.2f m, bounds %s, %.1f MiB' \
-	  % (m['occupied_leaves'], m['resolution'], m['bounds'], m['memory_bytes'] / 2**20))"
+	  lo, hi = m['bounds']['min'], m['bounds']['max']; \
+	  print('demo: builtin:rescue -> demo_out/map.bt: %d occupied leaves at %.2f m, ' \
+	  'x %.1f..%.1f y %.1f..%.1f z %.1f..%.1f m, %.1f MiB' % (m['occupied_leaves'], \
+	  m['resolution'], lo[0], hi[0], lo[1], hi[1], lo[2], hi[2], m['memory_bytes'] / 2**20))"
 
 format:
 	find $(ROOT)/include $(ROOT)/src $(ROOT)/test $(ROOT)/bench \( -name '*.cpp' -o -name '*.h' \) \

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <fstream>
+#include <iostream>
 #include <iterator>
 #include <sstream>
 
@@ -10,6 +11,18 @@
 
 namespace tracked_planner::terrain {
 namespace {
+
+// OctoMap narrates every write on std::cerr; the CLI's stderr is reserved for errors.
+class QuietCerr {
+ public:
+  QuietCerr() : saved_(std::cerr.rdbuf(nullptr)) {}
+  ~QuietCerr() { std::cerr.rdbuf(saved_); }
+  QuietCerr(const QuietCerr&) = delete;
+  QuietCerr& operator=(const QuietCerr&) = delete;
+
+ private:
+  std::streambuf* saved_;
+};
 
 [[noreturn]] void fail(const std::string& message) { throw Error(Status::kInvalidInput, message); }
 
@@ -24,6 +37,7 @@ void checkResolution(double resolution, const std::string& where) {
 std::shared_ptr<octomap::OcTree> readNodes(std::istream& in, bool binary, double resolution,
                                            const std::string& where) {
   auto tree = std::make_shared<octomap::OcTree>(resolution);
+  QuietCerr quiet;
   if (binary) {
     tree->readBinaryData(in);
   } else {
@@ -111,6 +125,7 @@ std::shared_ptr<octomap::OcTree> octreeFromMessageData(bool binary, const std::s
 
 std::vector<int8_t> octreeToMessageData(const octomap::OcTree& tree, bool binary) {
   std::ostringstream out(std::ios::binary);
+  QuietCerr quiet;
   if (binary) {
     tree.writeBinaryData(out);
   } else {
@@ -122,15 +137,19 @@ std::vector<int8_t> octreeToMessageData(const octomap::OcTree& tree, bool binary
 
 void writeOctreeFile(const octomap::OcTree& tree, const std::string& path) {
   const std::string ext = lowerExtension(path);
-  bool ok = false;
-  if (ext == ".bt") {
-    ok = tree.writeBinaryConst(path);
-  } else if (ext == ".ot") {
-    ok = tree.write(path);
-  } else {
-    fail(path + ": output must end in .bt or .ot");
-  }
-  if (!ok) fail(path + ": cannot write file");
+  if (ext != ".bt" && ext != ".ot") fail(path + ": output must end in .bt or .ot");
+  std::ofstream file(path, std::ios::binary);
+  if (!file) fail(path + ": cannot write file");
+  // The same header OctoMap writes; written here because OctoMap's own writer reports on stderr.
+  const bool binary = ext == ".bt";
+  file << (binary ? "# Octomap OcTree binary file" : "# Octomap OcTree file")
+       << "\n# (feel free to add / change comments, but leave the first line as it is!)\n#\n"
+       << "id " << tree.getTreeType() << "\nsize " << tree.size() << "\nres "
+       << tree.getResolution() << "\ndata\n";
+  const std::vector<int8_t> data = octreeToMessageData(tree, binary);
+  file.write(reinterpret_cast<const char*>(data.data()), static_cast<std::streamsize>(data.size()));
+  file.close();
+  if (!file) fail(path + ": cannot write file");
 }
 
 }  // namespace tracked_planner::terrain
