@@ -1,0 +1,32 @@
+# Tracked rescue robot for the physics module (mirrors physics::TrackParams / WorldSettings).
+# Chassis and wheel geometry come from the URDF named here (path relative to this file).
+urdf: ../urdf/tracked_robot.urdf
+
+track:
+  element_count: 40          # chain elements per track
+  element_length: 0.0        # plate length along the track (m); 0 = 95 % of the chain pitch
+  element_thickness: 0.015   # plate thickness (m)
+  grouser_height: 0.02       # grouser height above the plate (m)
+  grouser_thickness: 0.008   # grouser length along the track (m)
+  width: 0.12                # track width (m)
+  element_mass: 0.6          # one element with its grouser (kg)
+  track_body_mass: 2.0       # side frame carrying the wheels (kg)
+  max_speed: 1.0             # motor speed limit (m/s)
+  max_torque: 60.0           # sprocket motor torque limit (N m)
+
+world:
+  step: 0.01                 # fixed step (s)
+  iterations: 40             # QuickStep iterations
+  erp: 0.2                   # joint error reduction (also the planar joint's correction)
+  cfm: 1.0e-6                # constraint force mixing
+  gravity: -9.81
+  surface_layer: 0.002       # tolerated penetration (m)
+  max_correcting_vel: 2.0    # cap on penetration correction (m/s)
+  max_contacts_per_geom: 6   # contacts kept per robot geom against the terrain
+  settle_time: 1.0           # settling after placing the robot (s)
+  deterministic: true        # serialise steps across threads for bitwise reproducibility
+  materials:                 # mu along the track (fdir1), mu2 across
+    track_terrain: {mu: 0.8, mu2: 0.6, soft_erp: 0.8, soft_cfm: 1.0e-5}
+    wheel_track: {mu: 1.2, mu2: 1.2, soft_erp: 0.8, soft_cfm: 1.0e-6}
+    chassis_terrain: {mu: 0.5, mu2: 0.5, soft_erp: 0.2, soft_cfm: 1.0e-5}
+    default: {mu: 0.6, mu2: 0.6, soft_erp: 0.2, soft_cfm: 1.0e-5}

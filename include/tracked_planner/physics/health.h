@@ -1,0 +1,29 @@
+#pragma once
+
+namespace tracked_planner::physics {
+
+/// @brief Validity signals of the current simulation state, for the planner's checker.
+struct Health {
+  bool chassis_contact = false;  ///< The chassis touched the terrain in the last step.
+  bool wheel_contact = false;    ///< A wheel rim touched the terrain in the last step.
+  double roll = 0.0;             ///< Chassis roll (rad).
+  double pitch = 0.0;            ///< Chassis pitch (rad).
+  bool non_finite = false;       ///< Some body state is NaN or infinite.
+  bool exploding = false;        ///< Some body moves faster than the physical bound.
+  double max_linear_speed = 0.0;   ///< Fastest body (m/s).
+  double max_angular_speed = 0.0;  ///< Fastest spinning body (rad/s), wheels excluded.
+  double max_planar_error = 0.0;   ///< Largest element distance from its track plane (m).
+  double max_planar_angle = 0.0;   ///< Largest element tilt out of its track plane (rad).
+  double max_hinge_error = 0.0;    ///< Largest separation of a hinge's two anchors (m).
+
+  /// @brief No NaN and no exploding velocity.
+  bool stable() const { return !non_finite && !exploding; }
+};
+
+/// @brief Physical bounds used for Health::exploding.
+struct HealthLimits {
+  double max_linear_speed = 15.0;   ///< m/s
+  double max_angular_speed = 60.0;  ///< rad/s (wheel spin excluded)
+};
+
+}  // namespace tracked_planner::physics

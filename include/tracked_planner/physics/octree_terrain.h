@@ -1,0 +1,64 @@
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <unordered_map>
+#include <vector>
+
+#include <Eigen/Core>
+#include <ode/ode.h>
+#include <octomap/OcTree.h>
+
+namespace tracked_planner::physics {
+
+/// @brief The terrain as one custom ODE geom over a shared, read-only OcTree.
+///
+/// Colliding a robot geom with it visits only the occupied leaves inside that geom's AABB
+/// (octomap's bbx leaf iterator, O(log n + k)), collides a scratch box of each leaf's size
+/// against the geom with ODE's own box/cylinder/sphere colliders, and keeps the deepest
+/// contacts. Each contact normal is replaced by the leaf's surface normal estimated from its
+/// 26-neighbourhood occupancy (cached), so the voxel staircase of a ramp acts as the ramp and
+/// seams between floor voxels do not snag. The octree is shared, never copied.
+class OctreeTerrain {
+ public:
+  /// @brief Counters for the benchmark.
+  struct Stats {
+    std::uint64_t queries = 0;
+    std::uint64_t leaves_tested = 0;
+    std::uint64_t contacts = 0;
+  };
+
+  /// @brief Wraps `tree` (must be non-null) as a geom in `space` (may be null).
+  OctreeTerrain(std::shared_ptr<const octomap::OcTree> tree, dSpaceID space);
+  ~OctreeTerrain();
+  OctreeTerrain(const OctreeTerrain&) = delete;
+  OctreeTerrain& operator=(const OctreeTerrain&) = delete;
+
+  /// @brief The custom geom (its body is always 0).
+  dGeomID geom() const { return geom_; }
+  /// @brief The shared octree.
+  const octomap::OcTree& tree() const { return *tree_; }
+  /// @brief Metric bounds of the map (min, max); zero for an empty map.
+  void bounds(Eigen::Vector3d* min, Eigen::Vector3d* max) const;
+  /// @brief True if the point lies inside an occupied leaf.
+  bool occupied(const Eigen::Vector3d& point) const;
+  /// @brief Collides `other` with the occupied leaves in its AABB (normal points into the terrain).
+  int collide(dGeomID other, int max_contacts, dContactGeom* contacts, int skip);
+  /// @brief Maximum contacts kept per collide() call.
+  void setMaxContacts(int max_contacts) { max_contacts_ = max_contacts; }
+  /// @brief Query counters since construction.
+  const Stats& stats() const { return stats_; }
+  /// @brief Outward surface normal of the leaf at `centre` with edge `size` (zero if undefined).
+  Eigen::Vector3d surfaceNormal(const Eigen::Vector3d& centre, double size, unsigned depth);
+
+ private:
+  std::shared_ptr<const octomap::OcTree> tree_;
+  dGeomID geom_ = nullptr;
+  dGeomID scratch_ = nullptr;
+  int max_contacts_ = 6;
+  Stats stats_;
+  std::unordered_map<std::uint64_t, Eigen::Vector3f> normal_cache_;
+  std::vector<dContactGeom> buffer_;
+};
+
+}  // namespace tracked_planner::physics

@@ -1,0 +1,56 @@
+#pragma once
+
+#include <Eigen/Core>
+#include <ode/ode.h>
+
+#include "tracked_planner/physics/world_settings.h"
+
+namespace tracked_planner::physics {
+
+/// @brief One ODE world with its collision space and per-step contact joint group.
+///
+/// Owns every ODE object created in it: bodies, joints and geoms are released with the world.
+/// Collision pairs are chosen by the vehicle model in a fixed order (no space-wide collide), so
+/// the contact rows, and therefore the results, never depend on ODE's internal geom lists.
+class OdeWorld {
+ public:
+  /// @brief Creates the world from validated settings.
+  explicit OdeWorld(const WorldSettings& settings);
+  ~OdeWorld();
+  OdeWorld(const OdeWorld&) = delete;
+  OdeWorld& operator=(const OdeWorld&) = delete;
+
+  /// @brief The ODE world.
+  dWorldID world() const { return world_; }
+  /// @brief The space holding every geom (ownership only).
+  dSpaceID space() const { return space_; }
+  /// @brief Joint group emptied after every step (contacts and per-step constraint rows).
+  dJointGroupID stepGroup() const { return step_group_; }
+  /// @brief The settings the world was created with.
+  const WorldSettings& settings() const { return settings_; }
+
+  /// @brief Adds a friction contact between b1 (a robot body) and b2 (0 for the terrain).
+  ///
+  /// `fdir1` (optional, unit, in the contact plane) selects the first friction direction, which
+  /// gets `material.mu`; the second gets `mu2`. `motion1` is the surface velocity along fdir1.
+  void addContact(const dContactGeom& geom, dBodyID b1, dBodyID b2, const ContactMaterial& material,
+                  const Eigen::Vector3d* fdir1 = nullptr, double motion1 = 0.0);
+
+  /// @brief Advances one fixed step (QuickStep) and empties the step group.
+  void step();
+
+  /// @brief Contacts created since the last step.
+  int pendingContacts() const { return pending_contacts_; }
+  /// @brief Contacts used by the last step.
+  int lastStepContacts() const { return last_contacts_; }
+
+ private:
+  WorldSettings settings_;
+  dWorldID world_ = nullptr;
+  dSpaceID space_ = nullptr;
+  dJointGroupID step_group_ = nullptr;
+  int pending_contacts_ = 0;
+  int last_contacts_ = 0;
+};
+
+}  // namespace tracked_planner::physics

@@ -1,0 +1,103 @@
+#pragma once
+
+#include <memory>
+#include <vector>
+
+#include <Eigen/Geometry>
+#include <octomap/OcTree.h>
+
+#include "tracked_planner/physics/health.h"
+#include "tracked_planner/physics/vehicle_model.h"
+#include "tracked_planner/physics/vehicle_params.h"
+#include "tracked_planner/physics/world_settings.h"
+
+namespace tracked_planner::physics {
+
+class OdeWorld;
+class OctreeTerrain;
+
+/// @brief One ODE world, the terrain geom over a shared octree and one tracked vehicle.
+///
+/// Cheap enough to build one per planner thread (the octree is shared, never copied); used by
+/// one thread at a time. Snapshots are flat arrays of snapshotSize() doubles:
+/// [time, left command, right command, then per body: position(3), quaternion w,x,y,z (4),
+/// linear velocity(3), angular velocity(3)]. restore() + step() is a pure function of the
+/// snapshot and the control, bitwise, in this or any freshly built Simulation with the same
+/// map, parameters, model and settings.
+class Simulation {
+ public:
+  /// @brief Builds the world; throws Error(kInvalidInput) for bad parameters or a null map.
+  Simulation(std::shared_ptr<const octomap::OcTree> map, const VehicleParams& vehicle, ModelType model,
+             const WorldSettings& world = WorldSettings());
+  ~Simulation();
+  Simulation(const Simulation&) = delete;
+  Simulation& operator=(const Simulation&) = delete;
+
+  /// @brief Puts the robot with its ground contact point at (x, y, ground_z), heading `yaw`, and
+  /// lets it settle for WorldSettings::settle_time with the tracks stopped.
+  ///
+  /// Throws Error(kInvalidStart) if the pose is not finite, off the map, inside the terrain, or
+  /// the robot finds no ground / becomes unstable while settling.
+  void placeRobot(double x, double y, double ground_z, double yaw);
+
+  /// @brief Doubles per snapshot (fixed for the model).
+  size_t snapshotSize() const;
+  /// @brief The full state.
+  std::vector<double> snapshot() const;
+  /// @brief Writes the full state into `out` (snapshotSize() doubles).
+  void snapshot(double* out) const;
+  /// @brief Restores a state written by snapshot() (of this or an identical Simulation).
+  void restore(const double* state);
+
+  /// @brief Commands track speeds (m/s, + forward), clamped to the motor limit.
+  void setTrackSpeeds(double left, double right);
+  /// @brief Commanded (clamped) left and right speeds.
+  Eigen::Vector2d trackSpeeds() const;
+  /// @brief Track surface speeds achieved by the drive (m/s).
+  Eigen::Vector2d achievedTrackSpeeds() const;
+  /// @brief Advances one fixed step.
+  void step();
+  /// @brief Advances by whole steps covering `seconds`.
+  void run(double seconds);
+  /// @brief The fixed step (s).
+  double stepTime() const;
+  /// @brief Simulated time since construction, restored with snapshots (s).
+  double time() const { return time_; }
+
+  /// @brief Chassis (base_link) pose in the map frame.
+  Eigen::Isometry3d chassisPose() const;
+  /// @brief Chassis linear velocity (world frame, m/s).
+  Eigen::Vector3d chassisLinearVelocity() const;
+  /// @brief Chassis angular velocity (world frame, rad/s).
+  Eigen::Vector3d chassisAngularVelocity() const;
+  /// @brief Validity signals of the current state.
+  Health health(const HealthLimits& limits = HealthLimits()) const;
+  /// @brief True if some robot body origin lies inside an occupied voxel.
+  bool robotInsideTerrain() const;
+
+  /// @brief The model type.
+  ModelType model() const { return model_type_; }
+  /// @brief Vehicle parameters in use.
+  const VehicleParams& vehicle() const { return vehicle_; }
+  /// @brief World settings in use.
+  const WorldSettings& settings() const { return settings_; }
+  /// @brief The vehicle (for inspection and tests).
+  const VehicleModel& vehicleModel() const { return *vehicle_model_; }
+  /// @brief The terrain geom (statistics).
+  const OctreeTerrain& terrain() const { return *terrain_; }
+  /// @brief Contacts (terrain and wheel-chain) used by the last step.
+  int lastStepContacts() const;
+
+ private:
+  void setBaseline(const Eigen::Isometry3d& base);
+
+  VehicleParams vehicle_;
+  WorldSettings settings_;
+  ModelType model_type_;
+  std::unique_ptr<OdeWorld> world_;
+  std::unique_ptr<OctreeTerrain> terrain_;
+  std::unique_ptr<VehicleModel> vehicle_model_;
+  double time_ = 0.0;
+};
+
+}  // namespace tracked_planner::physics

@@ -1,0 +1,27 @@
+#pragma once
+
+#include <vector>
+
+#include "tracked_planner/physics/track_path.h"
+#include "tracked_planner/physics/vehicle_model.h"
+
+namespace tracked_planner::physics {
+
+/// @brief The fast model: the same chassis; each track is one rigid body shaped like the belt
+/// envelope (a cylinder per hull wheel, a box per straight run) whose contacts with the terrain
+/// move at the track speed (ODE contact motion along the belt direction, dContactMotion1 with
+/// dContactFDir1), so traction is limited by friction only.
+class SurfaceTrackModel : public VehicleModel {
+ public:
+  /// @brief Builds the chassis and both belt bodies in the rest configuration.
+  SurfaceTrackModel(OdeWorld& world, OctreeTerrain& terrain, const VehicleParams& params);
+
+  void prepareStep() override;
+  double achievedTrackSpeed(int side) const override { return speed_[side]; }
+
+ private:
+  TrackPath path_;
+  std::vector<dGeomID> belt_geoms_[2];
+};
+
+}  // namespace tracked_planner::physics

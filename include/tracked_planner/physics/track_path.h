@@ -1,0 +1,58 @@
+#pragma once
+
+#include <vector>
+
+#include <Eigen/Core>
+
+namespace tracked_planner::physics {
+
+/// @brief The closed loop of a track's pitch line around its wheels, in the track plane.
+///
+/// Coordinates are (x, z) of the chassis frame. The loop is the outward offset (by the pitch
+/// radius) of the convex hull of the wheel axles, run counter-clockwise (seen from +y: along +x
+/// on the bottom run). Wheels inside the hull do not shape the loop.
+class TrackPath {
+ public:
+  /// @brief A point of the loop with its unit tangent (counter-clockwise) and outward normal.
+  struct Sample {
+    Eigen::Vector2d point;
+    Eigen::Vector2d tangent;
+    Eigen::Vector2d outward;
+  };
+
+  /// @brief Builds the loop around axles `centres` with the common pitch `radius` (> 0).
+  TrackPath(const std::vector<Eigen::Vector2d>& centres, double radius);
+
+  /// @brief Total loop length (m).
+  double length() const { return length_; }
+  /// @brief The point at arc length s (wrapped into [0, length)).
+  Sample at(double s) const;
+  /// @brief The loop point nearest to p (in the track plane).
+  Sample nearest(const Eigen::Vector2d& p) const;
+  /// @brief Indices (into the constructor's centres) of the axles on the hull, in loop order.
+  const std::vector<int>& hull() const { return hull_; }
+  /// @brief Hinge points of a closed chain of n equal chords whose ends lie on the loop.
+  ///
+  /// The pitch (chord length) is found so that the chain closes exactly; it is slightly shorter
+  /// than length()/n because chords cut the arcs. `pitch` receives it.
+  std::vector<Eigen::Vector2d> chainHinges(int n, double* pitch) const;
+
+ private:
+  struct Piece {
+    bool arc = false;
+    Eigen::Vector2d a = Eigen::Vector2d::Zero();  ///< Segment start, or arc centre.
+    Eigen::Vector2d b = Eigen::Vector2d::Zero();  ///< Segment end (unused for arcs).
+    double angle0 = 0.0;  ///< Arc start angle of the outward normal.
+    double sweep = 0.0;   ///< Arc sweep (rad, positive).
+    double s0 = 0.0;      ///< Arc length at the piece start.
+    double len = 0.0;
+  };
+  Sample samplePiece(const Piece& piece, double ds) const;
+
+  double radius_;
+  double length_ = 0.0;
+  std::vector<int> hull_;
+  std::vector<Piece> pieces_;
+};
+
+}  // namespace tracked_planner::physics

@@ -1,0 +1,115 @@
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <Eigen/Geometry>
+#include <ode/ode.h>
+
+#include "tracked_planner/physics/health.h"
+#include "tracked_planner/physics/octree_terrain.h"
+#include "tracked_planner/physics/ode_world.h"
+#include "tracked_planner/physics/vehicle_params.h"
+
+namespace tracked_planner::physics {
+
+/// @brief Which track model a Simulation runs.
+enum class ModelType { kChain, kSurface };
+
+/// @brief "chain" or "surface".
+std::string toString(ModelType model);
+/// @brief Parses "chain" / "surface"; throws Error(kInvalidInput) otherwise.
+ModelType modelTypeFromString(const std::string& word);
+
+/// @brief A tracked vehicle built into an OdeWorld: bodies, joints, its contacts per step.
+///
+/// Bodies are created once in a rest configuration around base_link at the origin; placing the
+/// robot moves all of them rigidly. bodies() is the fixed order used by snapshots.
+class VehicleModel {
+ public:
+  virtual ~VehicleModel() = default;
+  VehicleModel(const VehicleModel&) = delete;
+  VehicleModel& operator=(const VehicleModel&) = delete;
+
+  /// @brief Stores the commanded track speeds (m/s, already clamped); applied in prepareStep().
+  void setTrackSpeeds(double left, double right) {
+    speed_[0] = left;
+    speed_[1] = right;
+  }
+  /// @brief Commanded left (0) / right (1) track speed.
+  double trackSpeed(int side) const { return speed_[side]; }
+  /// @brief Collides, creates this step's contacts and constraint rows, sets motors.
+  virtual void prepareStep() = 0;
+  /// @brief Track surface speed actually achieved (m/s) for side 0 (left) / 1 (right).
+  virtual double achievedTrackSpeed(int side) const = 0;
+  /// @brief Largest planar-joint offset (m) and tilt (rad); 0 for models without elements.
+  virtual void planarErrors(double* offset, double* angle) const {
+    *offset = 0.0;
+    *angle = 0.0;
+  }
+  /// @brief Largest hinge anchor separation (m).
+  virtual double maxHingeError() const { return 0.0; }
+  /// @brief Bodies whose spin is unbounded by design (wheels), excluded from angular limits.
+  virtual bool isWheel(dBodyID) const { return false; }
+
+  /// @brief The chassis body.
+  dBodyID chassis() const { return chassis_; }
+  /// @brief Every body in snapshot order.
+  const std::vector<dBodyID>& bodies() const { return bodies_; }
+  /// @brief Rest pose of every body relative to base_link (same order as bodies()).
+  const std::vector<Eigen::Isometry3d>& restPoses() const { return rest_; }
+  /// @brief Every collision geom of the robot (for start-pose checks).
+  const std::vector<dGeomID>& geoms() const { return geoms_; }
+  /// @brief Contact flags of the last prepareStep().
+  bool chassisContact() const { return chassis_contact_; }
+  bool wheelContact() const { return wheel_contact_; }
+
+ protected:
+  VehicleModel(OdeWorld& world, OctreeTerrain& terrain, const VehicleParams& params);
+
+  /// @brief Creates a body at `pose` (base_link frame = world at build time) with mass `m`.
+  dBodyID addBody(const Eigen::Isometry3d& pose, const dMass& m);
+  /// @brief Adds a box geom to `body` with an offset in the body frame.
+  dGeomID addBox(dBodyID body, const Eigen::Vector3d& size, const Eigen::Vector3d& offset);
+  /// @brief Adds a cylinder geom (axis = body z).
+  dGeomID addCylinder(dBodyID body, double radius, double length);
+  /// @brief Builds the chassis box and both track side frames.
+  ///
+  /// With `merge_frames` the side frames are the chassis body itself (their mass lumped in):
+  /// a separate light frame held by a fixed joint is the softest spot of a PGS solve, it sagged
+  /// 2 cm under the robot's weight. Otherwise each frame is its own body fixed to the chassis.
+  void buildChassisAndFrames(double frame_mass, bool merge_frames);
+  /// @brief Contacts of `geom` against the terrain into contact_buffer_ (g1 = geom, normal
+  /// pointing into the robot geom); returns the count.
+  int terrainContacts(dGeomID geom);
+  /// @brief Adds contact_buffer_[0, count) between `body` and the terrain with friction
+  /// direction `axis_world` projected into each contact plane (isotropic if null), surface
+  /// motion `motion` along it.
+  void addTerrainContacts(int count, dBodyID body, const ContactMaterial& material,
+                          const Eigen::Vector3d* axis_world, double motion = 0.0);
+
+  OdeWorld& world_;
+  OctreeTerrain& terrain_;
+  VehicleParams params_;
+  dBodyID chassis_ = nullptr;
+  dGeomID chassis_geom_ = nullptr;
+  /// Track side frames (left, right); may both be the chassis body (see buildChassisAndFrames).
+  dBodyID frame_[2] = {nullptr, nullptr};
+  std::vector<dBodyID> bodies_;
+  std::vector<Eigen::Isometry3d> rest_;
+  std::vector<dGeomID> geoms_;
+  double speed_[2] = {0.0, 0.0};
+  bool chassis_contact_ = false;
+  bool wheel_contact_ = false;
+  std::vector<dContactGeom> contact_buffer_;
+};
+
+/// @brief Side sign: +1 for the left track (y > 0), -1 for the right.
+inline double sideSign(int side) { return side == 0 ? 1.0 : -1.0; }
+
+/// @brief Rotation part of a body's pose.
+Eigen::Matrix3d bodyRotation(dBodyID body);
+/// @brief Position of a body.
+Eigen::Vector3d bodyPosition(dBodyID body);
+
+}  // namespace tracked_planner::physics

@@ -1,0 +1,65 @@
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace tracked_planner::physics {
+
+/// @brief What a wheel does in a track.
+enum class WheelRole { kSprocket, kIdler, kRoadWheel };
+
+/// @brief One wheel of a track, in the chassis (base_link) frame; the same on both sides.
+struct WheelParams {
+  WheelRole role = WheelRole::kRoadWheel;
+  double x = 0.0;       ///< Axle position along the chassis (m).
+  double z = 0.0;       ///< Axle height relative to base_link (m).
+  double radius = 0.08; ///< Wheel radius (m); the chain's inner face wraps it.
+  double mass = 1.5;    ///< Mass (kg).
+};
+
+/// @brief Track parameters (config/robot.yaml `track:`).
+struct TrackParams {
+  int element_count = 40;          ///< Chain elements per track.
+  double element_length = 0.0;     ///< Plate length along the track (m); 0 = 95 % of the pitch.
+  double element_thickness = 0.015;  ///< Plate thickness (m).
+  double grouser_height = 0.02;    ///< Grouser height above the plate (m).
+  double grouser_thickness = 0.008;  ///< Grouser length along the track (m).
+  double width = 0.12;             ///< Track width (m).
+  double element_mass = 0.6;       ///< Mass of one element with its grouser (kg).
+  double track_body_mass = 2.0;    ///< Mass of the side frame carrying the wheels (kg).
+  double max_speed = 1.0;          ///< Motor speed limit (m/s); commands are clamped to it.
+  double max_torque = 60.0;        ///< Sprocket motor torque limit (N m).
+  double max_force = 700.0;        ///< Surface model: drive force limit per track (N).
+};
+
+/// @brief The whole vehicle: chassis box, track side frames, wheels (from the URDF) and tracks.
+struct VehicleParams {
+  double chassis_length = 0.60;  ///< Chassis box along x (m).
+  double chassis_width = 0.32;   ///< Chassis box along y (m).
+  double chassis_height = 0.14;  ///< Chassis box along z (m).
+  double chassis_mass = 25.0;    ///< Chassis mass (kg).
+  double track_y = 0.23;         ///< Lateral offset of each track's centre plane (m).
+  /// Wheels of one track (mirrored to the other side); exactly one sprocket, at least one idler.
+  std::vector<WheelParams> wheels{
+      {WheelRole::kSprocket, -0.22, -0.03, 0.08, 2.0},
+      {WheelRole::kRoadWheel, 0.05, -0.03, 0.08, 1.5},
+      {WheelRole::kIdler, 0.28, 0.12, 0.08, 1.5},
+  };
+  TrackParams track;
+
+  /// @brief Chain pitch radius: wheel radius plus half the plate thickness (m).
+  double pitchRadius() const;
+  /// @brief Distance from base_link down to the grouser tips of the lowest run (m, positive).
+  double groundOffset() const;
+  /// @brief Height of the track loop from the grouser tips to its top (m).
+  double trackHeight() const;
+};
+
+/// @brief Throws Error(kInvalidInput) naming the first bad parameter (zero elements, negative
+/// radius, elements longer than the pitch or the wheel circumference, ...).
+void validateVehicleParams(const VehicleParams& params);
+
+/// @brief Text name of a wheel role ("sprocket", "idler", "road_wheel").
+std::string toString(WheelRole role);
+
+}  // namespace tracked_planner::physics

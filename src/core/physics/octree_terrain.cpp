@@ -1,0 +1,205 @@
+#include "tracked_planner/physics/octree_terrain.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <mutex>
+#include <numeric>
+
+#include "tracked_planner/common/status.h"
+#include "tracked_planner/physics/ode_runtime.h"
+
+namespace tracked_planner::physics {
+namespace {
+
+OctreeTerrain* terrainOf(dGeomID geom) { return *static_cast<OctreeTerrain**>(dGeomGetClassData(geom)); }
+
+int collideTerrain(dGeomID terrain, dGeomID other, int flags, dContactGeom* contacts, int skip) {
+  OctreeTerrain* self = terrainOf(terrain);
+  if (!self) return 0;
+  return self->collide(other, flags & 0xffff, contacts, skip);
+}
+
+dColliderFn* terrainCollider(int other_class) {
+  switch (other_class) {
+    case dBoxClass:
+    case dCylinderClass:
+    case dSphereClass:
+    case dCapsuleClass: return &collideTerrain;
+    default: return nullptr;
+  }
+}
+
+void terrainAabb(dGeomID geom, dReal aabb[6]) {
+  OctreeTerrain* self = terrainOf(geom);
+  Eigen::Vector3d lo = Eigen::Vector3d::Zero();
+  Eigen::Vector3d hi = Eigen::Vector3d::Zero();
+  if (self) self->bounds(&lo, &hi);
+  aabb[0] = lo.x(); aabb[1] = hi.x();
+  aabb[2] = lo.y(); aabb[3] = hi.y();
+  aabb[4] = lo.z(); aabb[5] = hi.z();
+}
+
+// Registers the class once and fills ODE's lazy collider table for every class we handle
+// while still single-threaded (ODE fills it on first use without locking).
+int terrainClass() {
+  static int cls = -1;
+  static std::once_flag once;
+  std::call_once(once, [] {
+    ensureOdeThread();
+    dGeomClass c{};
+    c.bytes = sizeof(OctreeTerrain*);
+    c.collider = &terrainCollider;
+    c.aabb = &terrainAabb;
+    c.aabb_test = nullptr;
+    c.dtor = nullptr;
+    cls = dCreateGeomClass(&c);
+    dGeomID probe = dCreateGeom(cls);
+    *static_cast<OctreeTerrain**>(dGeomGetClassData(probe)) = nullptr;
+    dGeomID others[] = {dCreateBox(nullptr, 1, 1, 1), dCreateCylinder(nullptr, 1, 1),
+                        dCreateSphere(nullptr, 1), dCreateCapsule(nullptr, 1, 1)};
+    dContactGeom tmp[4];
+    for (dGeomID o : others) {
+      dCollide(probe, o, 4, tmp, sizeof(dContactGeom));
+      dCollide(o, probe, 4, tmp, sizeof(dContactGeom));
+      dGeomDestroy(o);
+    }
+    dGeomDestroy(probe);
+  });
+  return cls;
+}
+
+}  // namespace
+
+OctreeTerrain::OctreeTerrain(std::shared_ptr<const octomap::OcTree> tree, dSpaceID space) : tree_(std::move(tree)) {
+  if (!tree_) throw Error(Status::kInvalidInput, "terrain octree is null");
+  ensureOdeThread();
+  geom_ = dCreateGeom(terrainClass());
+  *static_cast<OctreeTerrain**>(dGeomGetClassData(geom_)) = this;
+  if (space) dSpaceAdd(space, geom_);
+  scratch_ = dCreateBox(nullptr, 1, 1, 1);
+}
+
+OctreeTerrain::~OctreeTerrain() {
+  dGeomDestroy(scratch_);
+  if (dGeomGetSpace(geom_)) dSpaceRemove(dGeomGetSpace(geom_), geom_);
+  dGeomDestroy(geom_);
+}
+
+void OctreeTerrain::bounds(Eigen::Vector3d* min, Eigen::Vector3d* max) const {
+  if (tree_->size() == 0) {
+    *min = *max = Eigen::Vector3d::Zero();
+    return;
+  }
+  double x0, y0, z0, x1, y1, z1;
+  tree_->getMetricMin(x0, y0, z0);
+  tree_->getMetricMax(x1, y1, z1);
+  *min = Eigen::Vector3d(x0, y0, z0);
+  *max = Eigen::Vector3d(x1, y1, z1);
+}
+
+bool OctreeTerrain::occupied(const Eigen::Vector3d& p) const {
+  const octomap::OcTreeNode* node = tree_->search(p.x(), p.y(), p.z());
+  return node && tree_->isNodeOccupied(node);
+}
+
+Eigen::Vector3d OctreeTerrain::surfaceNormal(const Eigen::Vector3d& centre, double size, unsigned depth) {
+  const octomap::OcTreeKey key = tree_->coordToKey(centre.x(), centre.y(), centre.z());
+  const std::uint64_t id = static_cast<std::uint64_t>(key[0]) | (static_cast<std::uint64_t>(key[1]) << 16) |
+                           (static_cast<std::uint64_t>(key[2]) << 32) | (static_cast<std::uint64_t>(depth) << 48);
+  auto it = normal_cache_.find(id);
+  if (it != normal_cache_.end()) return it->second.cast<double>();
+  // Occupancy gradient over the 26-neighbourhood: points from solid to empty.
+  Eigen::Vector3d n = Eigen::Vector3d::Zero();
+  for (int dx = -1; dx <= 1; ++dx) {
+    for (int dy = -1; dy <= 1; ++dy) {
+      for (int dz = -1; dz <= 1; ++dz) {
+        if (dx == 0 && dy == 0 && dz == 0) continue;
+        const Eigen::Vector3d o(dx, dy, dz);
+        if (occupied(centre + size * o)) n -= o / o.norm();
+      }
+    }
+  }
+  const double len = n.norm();
+  n = len > 1e-6 ? Eigen::Vector3d(n / len) : Eigen::Vector3d::Zero();
+  normal_cache_.emplace(id, n.cast<float>());
+  return n;
+}
+
+int OctreeTerrain::collide(dGeomID other, int max_contacts, dContactGeom* contacts, int skip) {
+  ++stats_.queries;
+  if (max_contacts <= 0) return 0;
+  dReal aabb[6];
+  dGeomGetAABB(other, aabb);
+  buffer_.clear();
+  const octomap::point3d lo(aabb[0], aabb[2], aabb[4]);
+  const octomap::point3d hi(aabb[1], aabb[3], aabb[5]);
+  for (auto it = tree_->begin_leafs_bbx(lo, hi), end = tree_->end_leafs_bbx(); it != end; ++it) {
+    if (!tree_->isNodeOccupied(*it)) continue;
+    ++stats_.leaves_tested;
+    const double size = it.getSize();
+    const octomap::point3d c = it.getCoordinate();
+    dGeomBoxSetLengths(scratch_, size, size, size);
+    dGeomSetPosition(scratch_, c.x(), c.y(), c.z());
+    dContactGeom tmp[4];
+    const int n = dCollide(scratch_, other, 4, tmp, sizeof(dContactGeom));
+    if (n <= 0) continue;
+    const Eigen::Vector3d surface = surfaceNormal(Eigen::Vector3d(c.x(), c.y(), c.z()), size, it.getDepth());
+    for (int i = 0; i < n; ++i) {
+      dContactGeom g = tmp[i];
+      // ODE's normal points into the first geom (the leaf); its outward face normal is -normal.
+      const Eigen::Vector3d face(-g.normal[0], -g.normal[1], -g.normal[2]);
+      if (surface.squaredNorm() > 0.0) {
+        const double agree = surface.dot(face);
+        if (agree <= 0.05) continue;  // face inside the solid or against the surface: drop
+        g.normal[0] = -surface.x();
+        g.normal[1] = -surface.y();
+        g.normal[2] = -surface.z();
+        g.depth *= agree;
+      }
+      g.g1 = geom_;
+      g.g2 = other;
+      g.side1 = -1;
+      buffer_.push_back(g);
+    }
+  }
+  int count = static_cast<int>(buffer_.size());
+  if (count > max_contacts_ || count > max_contacts) {
+    // Keep the deepest contact, then repeatedly the one farthest from those kept: the support
+    // polygon stays as wide as the full set (keeping only the deepest would favour whichever
+    // voxels the iterator visits first and make left and right tracks differ).
+    const int keep = std::min(max_contacts_, max_contacts);
+    std::vector<char> taken(buffer_.size(), 0);
+    std::vector<double> gap(buffer_.size(), std::numeric_limits<double>::infinity());
+    std::vector<dContactGeom> kept;
+    kept.reserve(keep);
+    int next = 0;
+    for (int i = 1; i < count; ++i) {
+      if (buffer_[i].depth > buffer_[next].depth) next = i;
+    }
+    while (static_cast<int>(kept.size()) < keep) {
+      taken[next] = 1;
+      kept.push_back(buffer_[next]);
+      const dReal* q = buffer_[next].pos;
+      int best = -1;
+      for (int i = 0; i < count; ++i) {
+        if (taken[i]) continue;
+        const dReal* p = buffer_[i].pos;
+        const double d = (p[0] - q[0]) * (p[0] - q[0]) + (p[1] - q[1]) * (p[1] - q[1]) + (p[2] - q[2]) * (p[2] - q[2]);
+        gap[i] = std::min(gap[i], d);
+        if (best < 0 || gap[i] > gap[best] + 1e-12) best = i;
+      }
+      if (best < 0) break;
+      next = best;
+    }
+    buffer_.swap(kept);
+    count = static_cast<int>(buffer_.size());
+  }
+  for (int i = 0; i < count; ++i) {
+    *reinterpret_cast<dContactGeom*>(reinterpret_cast<char*>(contacts) + static_cast<size_t>(i) * skip) = buffer_[i];
+  }
+  stats_.contacts += count;
+  return count;
+}
+
+}  // namespace tracked_planner::physics

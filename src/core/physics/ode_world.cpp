@@ -1,0 +1,69 @@
+#include "tracked_planner/physics/ode_world.h"
+
+#include <mutex>
+
+#include "tracked_planner/physics/ode_runtime.h"
+
+namespace tracked_planner::physics {
+
+OdeWorld::OdeWorld(const WorldSettings& settings) : settings_(settings) {
+  validateWorldSettings(settings_);
+  ensureOdeThread();
+  world_ = dWorldCreate();
+  dWorldSetGravity(world_, 0.0, 0.0, settings_.gravity);
+  dWorldSetERP(world_, settings_.erp);
+  dWorldSetCFM(world_, settings_.cfm);
+  dWorldSetQuickStepNumIterations(world_, settings_.iterations);
+  dWorldSetContactSurfaceLayer(world_, settings_.surface_layer);
+  dWorldSetContactMaxCorrectingVel(world_, settings_.max_correcting_vel);
+  dWorldSetAutoDisableFlag(world_, 0);
+  space_ = dSimpleSpaceCreate(nullptr);
+  dSpaceSetCleanup(space_, 1);
+  step_group_ = dJointGroupCreate(0);
+}
+
+OdeWorld::~OdeWorld() {
+  dJointGroupDestroy(step_group_);
+  dSpaceDestroy(space_);
+  dWorldDestroy(world_);
+}
+
+void OdeWorld::addContact(const dContactGeom& geom, dBodyID b1, dBodyID b2, const ContactMaterial& material,
+                          const Eigen::Vector3d* fdir1, double motion1) {
+  dContact contact{};
+  contact.geom = geom;
+  // Approx1: mu and mu2 are Coulomb coefficients (limits proportional to the normal force).
+  contact.surface.mode = dContactSoftERP | dContactSoftCFM | dContactApprox1;
+  contact.surface.mu = material.mu;
+  contact.surface.soft_erp = material.soft_erp;
+  contact.surface.soft_cfm = material.soft_cfm;
+  if (fdir1) {
+    contact.surface.mode |= dContactFDir1 | dContactMu2;
+    contact.surface.mu2 = material.mu2;
+    contact.fdir1[0] = fdir1->x();
+    contact.fdir1[1] = fdir1->y();
+    contact.fdir1[2] = fdir1->z();
+    if (motion1 != 0.0) {
+      contact.surface.mode |= dContactMotion1;
+      contact.surface.motion1 = motion1;
+    }
+  }
+  dJointID joint = dJointCreateContact(world_, step_group_, &contact);
+  dJointAttach(joint, b1, b2);
+  ++pending_contacts_;
+}
+
+void OdeWorld::step() {
+  if (settings_.deterministic) {
+    std::lock_guard<std::mutex> lock(odeStepMutex());
+    dRandSetSeed(0);
+    dWorldQuickStep(world_, settings_.step);
+  } else {
+    dWorldQuickStep(world_, settings_.step);
+  }
+  dJointGroupEmpty(step_group_);
+  last_contacts_ = pending_contacts_;
+  pending_contacts_ = 0;
+}
+
+}  // namespace tracked_planner::physics

@@ -1,0 +1,231 @@
+#include "tracked_planner/physics/simulation.h"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "tracked_planner/common/status.h"
+#include "tracked_planner/physics/chain_track_model.h"
+#include "tracked_planner/physics/octree_terrain.h"
+#include "tracked_planner/physics/ode_world.h"
+#include "tracked_planner/physics/surface_track_model.h"
+
+namespace tracked_planner::physics {
+namespace {
+
+constexpr size_t kHeader = 3;
+constexpr size_t kPerBody = 13;
+
+[[noreturn]] void invalidStart(const std::string& what) { throw Error(Status::kInvalidStart, what); }
+
+}  // namespace
+
+Simulation::Simulation(std::shared_ptr<const octomap::OcTree> map, const VehicleParams& vehicle, ModelType model,
+                       const WorldSettings& world)
+    : vehicle_(vehicle), settings_(world), model_type_(model) {
+  if (!map) throw Error(Status::kInvalidInput, "simulation needs a map");
+  validateVehicleParams(vehicle_);
+  validateWorldSettings(settings_);
+  world_ = std::make_unique<OdeWorld>(settings_);
+  terrain_ = std::make_unique<OctreeTerrain>(std::move(map), world_->space());
+  terrain_->setMaxContacts(settings_.max_contacts_per_geom);
+  if (model == ModelType::kChain) {
+    vehicle_model_ = std::make_unique<ChainTrackModel>(*world_, *terrain_, vehicle_);
+  } else {
+    vehicle_model_ = std::make_unique<SurfaceTrackModel>(*world_, *terrain_, vehicle_);
+  }
+}
+
+Simulation::~Simulation() {
+  // Bodies and joints go with the world, geoms with the space; the terrain geom first.
+  vehicle_model_.reset();
+  terrain_.reset();
+  world_.reset();
+}
+
+void Simulation::setBaseline(const Eigen::Isometry3d& base) {
+  const auto& bodies = vehicle_model_->bodies();
+  const auto& rest = vehicle_model_->restPoses();
+  for (size_t i = 0; i < bodies.size(); ++i) {
+    const Eigen::Isometry3d pose = base * rest[i];
+    const Eigen::Vector3d& t = pose.translation();
+    dBodySetPosition(bodies[i], t.x(), t.y(), t.z());
+    const Eigen::Quaterniond q(pose.rotation());
+    const dQuaternion dq = {q.w(), q.x(), q.y(), q.z()};
+    dBodySetQuaternion(bodies[i], dq);
+    dBodySetLinearVel(bodies[i], 0.0, 0.0, 0.0);
+    dBodySetAngularVel(bodies[i], 0.0, 0.0, 0.0);
+    dBodySetForce(bodies[i], 0.0, 0.0, 0.0);
+    dBodySetTorque(bodies[i], 0.0, 0.0, 0.0);
+  }
+}
+
+void Simulation::placeRobot(double x, double y, double ground_z, double yaw) {
+  if (!std::isfinite(x) || !std::isfinite(y) || !std::isfinite(ground_z) || !std::isfinite(yaw)) {
+    invalidStart("start pose is not finite");
+  }
+  Eigen::Vector3d lo, hi;
+  terrain_->bounds(&lo, &hi);
+  if (x < lo.x() || x > hi.x() || y < lo.y() || y > hi.y()) {
+    std::ostringstream msg;
+    msg << "start (" << x << ", " << y << ") is off the map [" << lo.x() << ", " << hi.x() << "] x [" << lo.y()
+        << ", " << hi.y() << "]";
+    invalidStart(msg.str());
+  }
+  Eigen::Isometry3d base = Eigen::Isometry3d::Identity();
+  base.linear() = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  // A few millimetres of clearance so a correct start does not begin in penetration.
+  base.translation() = Eigen::Vector3d(x, y, ground_z + vehicle_.groundOffset() + 0.005);
+  setBaseline(base);
+  vehicle_model_->setTrackSpeeds(0.0, 0.0);
+  // Inside the terrain: any robot geom penetrating a voxel deeper than a couple of centimetres.
+  std::vector<dContactGeom> contacts(16);
+  for (dGeomID g : vehicle_model_->geoms()) {
+    const int n = dCollide(g, terrain_->geom(), 16, contacts.data(), sizeof(dContactGeom));
+    for (int i = 0; i < n; ++i) {
+      if (contacts[i].depth > 0.02) {
+        std::ostringstream msg;
+        msg << "start pose (" << x << ", " << y << ", " << ground_z << ") puts the robot inside the terrain";
+        invalidStart(msg.str());
+      }
+    }
+  }
+  if (robotInsideTerrain()) invalidStart("start pose puts the robot inside the terrain");
+  const int steps = static_cast<int>(std::ceil(settings_.settle_time / settings_.step - 1e-9));
+  for (int i = 0; i < steps; ++i) step();
+  const Health h = health();
+  if (!h.stable()) invalidStart("robot became unstable while settling at the start pose");
+  if (chassisPose().translation().z() < base.translation().z() - 0.5) {
+    invalidStart("no ground under the start pose");
+  }
+}
+
+size_t Simulation::snapshotSize() const { return kHeader + kPerBody * vehicle_model_->bodies().size(); }
+
+std::vector<double> Simulation::snapshot() const {
+  std::vector<double> out(snapshotSize());
+  snapshot(out.data());
+  return out;
+}
+
+void Simulation::snapshot(double* out) const {
+  out[0] = time_;
+  out[1] = vehicle_model_->trackSpeed(0);
+  out[2] = vehicle_model_->trackSpeed(1);
+  double* p = out + kHeader;
+  for (dBodyID b : vehicle_model_->bodies()) {
+    const dReal* pos = dBodyGetPosition(b);
+    const dReal* q = dBodyGetQuaternion(b);
+    const dReal* v = dBodyGetLinearVel(b);
+    const dReal* w = dBodyGetAngularVel(b);
+    std::copy(pos, pos + 3, p);
+    std::copy(q, q + 4, p + 3);
+    std::copy(v, v + 3, p + 7);
+    std::copy(w, w + 3, p + 10);
+    p += kPerBody;
+  }
+}
+
+void Simulation::restore(const double* state) {
+  time_ = state[0];
+  vehicle_model_->setTrackSpeeds(state[1], state[2]);
+  const double* p = state + kHeader;
+  for (dBodyID b : vehicle_model_->bodies()) {
+    dBodySetPosition(b, p[0], p[1], p[2]);
+    const dQuaternion q = {p[3], p[4], p[5], p[6]};
+    dBodySetQuaternion(b, q);
+    dBodySetLinearVel(b, p[7], p[8], p[9]);
+    dBodySetAngularVel(b, p[10], p[11], p[12]);
+    dBodySetForce(b, 0.0, 0.0, 0.0);
+    dBodySetTorque(b, 0.0, 0.0, 0.0);
+    p += kPerBody;
+  }
+}
+
+void Simulation::setTrackSpeeds(double left, double right) {
+  const double limit = vehicle_.track.max_speed;
+  auto clamp = [limit](double v) { return std::isfinite(v) ? std::clamp(v, -limit, limit) : 0.0; };
+  vehicle_model_->setTrackSpeeds(clamp(left), clamp(right));
+}
+
+Eigen::Vector2d Simulation::trackSpeeds() const {
+  return Eigen::Vector2d(vehicle_model_->trackSpeed(0), vehicle_model_->trackSpeed(1));
+}
+
+Eigen::Vector2d Simulation::achievedTrackSpeeds() const {
+  return Eigen::Vector2d(vehicle_model_->achievedTrackSpeed(0), vehicle_model_->achievedTrackSpeed(1));
+}
+
+void Simulation::step() {
+  vehicle_model_->prepareStep();
+  world_->step();
+  time_ += settings_.step;
+}
+
+void Simulation::run(double seconds) {
+  const int steps = static_cast<int>(std::llround(seconds / settings_.step));
+  for (int i = 0; i < steps; ++i) step();
+}
+
+double Simulation::stepTime() const { return settings_.step; }
+
+int Simulation::lastStepContacts() const { return world_->lastStepContacts(); }
+
+Eigen::Isometry3d Simulation::chassisPose() const {
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+  const dReal* q = dBodyGetQuaternion(vehicle_model_->chassis());
+  pose.linear() = Eigen::Quaterniond(q[0], q[1], q[2], q[3]).normalized().toRotationMatrix();
+  pose.translation() = bodyPosition(vehicle_model_->chassis());
+  return pose;
+}
+
+Eigen::Vector3d Simulation::chassisLinearVelocity() const {
+  const dReal* v = dBodyGetLinearVel(vehicle_model_->chassis());
+  return Eigen::Vector3d(v[0], v[1], v[2]);
+}
+
+Eigen::Vector3d Simulation::chassisAngularVelocity() const {
+  const dReal* w = dBodyGetAngularVel(vehicle_model_->chassis());
+  return Eigen::Vector3d(w[0], w[1], w[2]);
+}
+
+Health Simulation::health(const HealthLimits& limits) const {
+  Health h;
+  h.chassis_contact = vehicle_model_->chassisContact();
+  h.wheel_contact = vehicle_model_->wheelContact();
+  const Eigen::Matrix3d r = chassisPose().linear();
+  // Roll/pitch of the chassis z axis (yaw-independent).
+  h.roll = std::atan2(r(2, 1), r(2, 2));
+  h.pitch = std::asin(std::clamp(-r(2, 0), -1.0, 1.0));
+  for (dBodyID b : vehicle_model_->bodies()) {
+    const dReal* p = dBodyGetPosition(b);
+    const dReal* q = dBodyGetQuaternion(b);
+    const dReal* v = dBodyGetLinearVel(b);
+    const dReal* w = dBodyGetAngularVel(b);
+    for (int i = 0; i < 3; ++i) {
+      if (!std::isfinite(p[i]) || !std::isfinite(v[i]) || !std::isfinite(w[i])) h.non_finite = true;
+    }
+    for (int i = 0; i < 4; ++i) {
+      if (!std::isfinite(q[i])) h.non_finite = true;
+    }
+    h.max_linear_speed = std::max(h.max_linear_speed, std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]));
+    if (!vehicle_model_->isWheel(b)) {
+      h.max_angular_speed = std::max(h.max_angular_speed, std::sqrt(w[0] * w[0] + w[1] * w[1] + w[2] * w[2]));
+    }
+  }
+  if (h.non_finite || h.max_linear_speed > limits.max_linear_speed || h.max_angular_speed > limits.max_angular_speed) {
+    h.exploding = !h.non_finite;
+  }
+  vehicle_model_->planarErrors(&h.max_planar_error, &h.max_planar_angle);
+  h.max_hinge_error = vehicle_model_->maxHingeError();
+  return h;
+}
+
+bool Simulation::robotInsideTerrain() const {
+  for (dBodyID b : vehicle_model_->bodies()) {
+    if (terrain_->occupied(bodyPosition(b))) return true;
+  }
+  return false;
+}
+
+}  // namespace tracked_planner::physics

@@ -1,0 +1,93 @@
+#include "tracked_planner/physics/surface_track_model.h"
+
+#include <cmath>
+
+namespace tracked_planner::physics {
+namespace {
+
+TrackPath pathOf(const VehicleParams& p) {
+  std::vector<Eigen::Vector2d> centres;
+  for (const WheelParams& w : p.wheels) centres.emplace_back(w.x, w.z);
+  return TrackPath(centres, p.pitchRadius());
+}
+
+double beltMass(const VehicleParams& p) {
+  double mass = p.track.track_body_mass + p.track.element_count * p.track.element_mass;
+  for (const WheelParams& w : p.wheels) mass += w.mass;
+  return mass;
+}
+
+}  // namespace
+
+SurfaceTrackModel::SurfaceTrackModel(OdeWorld& world, OctreeTerrain& terrain, const VehicleParams& params)
+    : VehicleModel(world, terrain, params), path_(pathOf(params)) {
+  const VehicleParams& p = params_;
+  buildChassisAndFrames(beltMass(p), false);
+  // Outer belt surface: pitch line plus half a plate plus the grousers.
+  const double outer = p.pitchRadius() + 0.5 * p.track.element_thickness + p.track.grouser_height;
+  const std::vector<int>& hull = path_.hull();
+  const Eigen::Matrix3d cyl_rot = Eigen::AngleAxisd(M_PI / 2.0, Eigen::Vector3d::UnitX()).toRotationMatrix();
+  for (int side = 0; side < 2; ++side) {
+    for (size_t i = 0; i < hull.size(); ++i) {
+      const WheelParams& w = p.wheels[hull[i]];
+      dGeomID cyl = addCylinder(frame_[side], outer, p.track.width);
+      dMatrix3 r;
+      for (int row = 0; row < 3; ++row) {
+        for (int col = 0; col < 3; ++col) r[row * 4 + col] = cyl_rot(row, col);
+        r[row * 4 + 3] = 0.0;
+      }
+      dGeomSetOffsetRotation(cyl, r);
+      dGeomSetOffsetPosition(cyl, w.x, 0.0, w.z);
+      belt_geoms_[side].push_back(cyl);
+      const WheelParams& next = p.wheels[hull[(i + 1) % hull.size()]];
+      const Eigen::Vector2d a(w.x, w.z), b(next.x, next.z);
+      const Eigen::Vector2d d = (b - a).normalized();
+      const Eigen::Vector2d out(d.y(), -d.x());
+      // Outer half of the run between the two axles (the belt's straight part).
+      const Eigen::Vector2d c = 0.5 * (a + b) + 0.5 * outer * out;
+      dGeomID box = addBox(frame_[side], Eigen::Vector3d((b - a).norm(), p.track.width, outer),
+                           Eigen::Vector3d(c.x(), 0.0, c.y()));
+      const Eigen::Matrix3d box_rot =
+          Eigen::AngleAxisd(-std::atan2(d.y(), d.x()), Eigen::Vector3d::UnitY()).toRotationMatrix();
+      for (int row = 0; row < 3; ++row) {
+        for (int col = 0; col < 3; ++col) r[row * 4 + col] = box_rot(row, col);
+        r[row * 4 + 3] = 0.0;
+      }
+      dGeomSetOffsetRotation(box, r);
+      belt_geoms_[side].push_back(box);
+    }
+  }
+}
+
+void SurfaceTrackModel::prepareStep() {
+  const WorldSettings& ws = world_.settings();
+  const int chassis_hits = terrainContacts(chassis_geom_);
+  chassis_contact_ = chassis_hits > 0;
+  addTerrainContacts(chassis_hits, chassis_, ws.chassis_terrain, nullptr);
+  wheel_contact_ = false;
+  for (int side = 0; side < 2; ++side) {
+    const Eigen::Matrix3d r = bodyRotation(frame_[side]);
+    const Eigen::Vector3d origin = bodyPosition(frame_[side]);
+    for (dGeomID g : belt_geoms_[side]) {
+      const int n = terrainContacts(g);
+      for (int i = 0; i < n; ++i) {
+        const dContactGeom& c = contact_buffer_[i];
+        const Eigen::Vector3d local = r.transpose() * (Eigen::Vector3d(c.pos[0], c.pos[1], c.pos[2]) - origin);
+        const TrackPath::Sample s = path_.nearest(Eigen::Vector2d(local.x(), local.z()));
+        // No slip of the belt: the body moves along the loop tangent at the track speed there.
+        const Eigen::Vector3d tangent = r * Eigen::Vector3d(s.tangent.x(), 0.0, s.tangent.y());
+        const Eigen::Vector3d normal(c.normal[0], c.normal[1], c.normal[2]);
+        Eigen::Vector3d t = tangent - tangent.dot(normal) * normal;
+        const double len = t.norm();
+        if (len > 1e-3) {
+          t /= len;
+          world_.addContact(c, frame_[side], nullptr, ws.track_terrain, &t, speed_[side] * tangent.dot(t));
+        } else {
+          world_.addContact(c, frame_[side], nullptr, ws.track_terrain);
+        }
+      }
+    }
+  }
+}
+
+}  // namespace tracked_planner::physics

@@ -1,0 +1,168 @@
+#include "tracked_planner/physics/track_path.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "tracked_planner/common/status.h"
+
+namespace tracked_planner::physics {
+namespace {
+
+constexpr double kTwoPi = 2.0 * M_PI;
+
+double cross(const Eigen::Vector2d& o, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+  return (a.x() - o.x()) * (b.y() - o.y()) - (a.y() - o.y()) * (b.x() - o.x());
+}
+
+double wrapPositive(double angle) {
+  angle = std::fmod(angle, kTwoPi);
+  return angle < 0.0 ? angle + kTwoPi : angle;
+}
+
+// Andrew's monotone chain; counter-clockwise, collinear points dropped.
+std::vector<int> convexHull(const std::vector<Eigen::Vector2d>& pts) {
+  std::vector<int> idx(pts.size());
+  for (size_t i = 0; i < idx.size(); ++i) idx[i] = static_cast<int>(i);
+  std::sort(idx.begin(), idx.end(), [&](int a, int b) {
+    return pts[a].x() < pts[b].x() || (pts[a].x() == pts[b].x() && pts[a].y() < pts[b].y());
+  });
+  std::vector<int> hull(2 * idx.size());
+  size_t k = 0;
+  for (int i : idx) {
+    while (k >= 2 && cross(pts[hull[k - 2]], pts[hull[k - 1]], pts[i]) <= 1e-12) --k;
+    hull[k++] = i;
+  }
+  for (size_t j = idx.size() - 1, t = k + 1; j-- > 0;) {
+    const int i = idx[j];
+    while (k >= t && cross(pts[hull[k - 2]], pts[hull[k - 1]], pts[i]) <= 1e-12) --k;
+    hull[k++] = i;
+  }
+  hull.resize(k > 1 ? k - 1 : k);
+  return hull;
+}
+
+}  // namespace
+
+TrackPath::TrackPath(const std::vector<Eigen::Vector2d>& centres, double radius) : radius_(radius) {
+  if (!(radius > 0.0) || centres.size() < 2) {
+    throw Error(Status::kInvalidInput, "track path needs at least two wheels and a positive radius");
+  }
+  hull_ = convexHull(centres);
+  if (hull_.size() < 2) throw Error(Status::kInvalidInput, "track wheels coincide");
+  const size_t n = hull_.size();
+  std::vector<Eigen::Vector2d> outward(n);
+  for (size_t i = 0; i < n; ++i) {
+    const Eigen::Vector2d d = (centres[hull_[(i + 1) % n]] - centres[hull_[i]]).normalized();
+    outward[i] = Eigen::Vector2d(d.y(), -d.x());
+  }
+  double s = 0.0;
+  for (size_t i = 0; i < n; ++i) {
+    const Eigen::Vector2d& c0 = centres[hull_[i]];
+    const Eigen::Vector2d& c1 = centres[hull_[(i + 1) % n]];
+    Piece line;
+    line.a = c0 + radius * outward[i];
+    line.b = c1 + radius * outward[i];
+    line.s0 = s;
+    line.len = (line.b - line.a).norm();
+    s += line.len;
+    pieces_.push_back(line);
+    Piece arc;
+    arc.arc = true;
+    arc.a = c1;
+    arc.angle0 = std::atan2(outward[i].y(), outward[i].x());
+    const Eigen::Vector2d& o1 = outward[(i + 1) % n];
+    arc.sweep = wrapPositive(std::atan2(o1.y(), o1.x()) - arc.angle0);
+    arc.s0 = s;
+    arc.len = radius * arc.sweep;
+    s += arc.len;
+    pieces_.push_back(arc);
+  }
+  length_ = s;
+}
+
+TrackPath::Sample TrackPath::samplePiece(const Piece& piece, double ds) const {
+  Sample out;
+  if (piece.arc) {
+    const double theta = piece.angle0 + ds / radius_;
+    out.outward = Eigen::Vector2d(std::cos(theta), std::sin(theta));
+    out.point = piece.a + radius_ * out.outward;
+    out.tangent = Eigen::Vector2d(-out.outward.y(), out.outward.x());
+  } else {
+    out.tangent = (piece.b - piece.a).normalized();
+    out.outward = Eigen::Vector2d(out.tangent.y(), -out.tangent.x());
+    out.point = piece.a + ds * out.tangent;
+  }
+  return out;
+}
+
+TrackPath::Sample TrackPath::at(double s) const {
+  s = std::fmod(s, length_);
+  if (s < 0.0) s += length_;
+  for (const Piece& piece : pieces_) {
+    if (s <= piece.s0 + piece.len) return samplePiece(piece, std::max(0.0, s - piece.s0));
+  }
+  return samplePiece(pieces_.back(), pieces_.back().len);
+}
+
+TrackPath::Sample TrackPath::nearest(const Eigen::Vector2d& p) const {
+  Sample best;
+  double best_d = std::numeric_limits<double>::infinity();
+  for (const Piece& piece : pieces_) {
+    double ds = 0.0;
+    if (piece.arc) {
+      const Eigen::Vector2d r = p - piece.a;
+      const double rel = wrapPositive(std::atan2(r.y(), r.x()) - piece.angle0);
+      if (rel <= piece.sweep) {
+        ds = rel * radius_;
+      } else {
+        ds = (rel - piece.sweep < kTwoPi - rel) ? piece.len : 0.0;
+      }
+    } else {
+      const Eigen::Vector2d d = piece.b - piece.a;
+      ds = std::clamp((p - piece.a).dot(d) / std::max(d.squaredNorm(), 1e-18), 0.0, 1.0) * piece.len;
+    }
+    const Sample s = samplePiece(piece, ds);
+    const double dist = (s.point - p).squaredNorm();
+    if (dist < best_d) {
+      best_d = dist;
+      best = s;
+    }
+  }
+  return best;
+}
+
+std::vector<Eigen::Vector2d> TrackPath::chainHinges(int n, double* pitch) const {
+  // Arc length reached after n chords of length p (each chord ends on the loop).
+  auto walk = [&](double p, std::vector<double>* stations) {
+    double s = 0.0;
+    for (int i = 0; i < n; ++i) {
+      if (stations) stations->push_back(s);
+      const Eigen::Vector2d from = at(s).point;
+      double lo = s + p;  // chord <= arc, so the chord end is at least p further on
+      double hi = s + 2.0 * p;
+      for (int it = 0; it < 80; ++it) {
+        const double mid = 0.5 * (lo + hi);
+        ((at(mid).point - from).norm() < p ? lo : hi) = mid;
+      }
+      s = 0.5 * (lo + hi);
+    }
+    return s;
+  };
+  double lo = 0.7 * length_ / n;
+  double hi = length_ / n;
+  for (int it = 0; it < 80; ++it) {
+    const double mid = 0.5 * (lo + hi);
+    (walk(mid, nullptr) < length_ ? lo : hi) = mid;
+  }
+  const double p = 0.5 * (lo + hi);
+  std::vector<double> stations;
+  walk(p, &stations);
+  std::vector<Eigen::Vector2d> hinges;
+  hinges.reserve(n);
+  for (double s : stations) hinges.push_back(at(s).point);
+  if (pitch) *pitch = p;
+  return hinges;
+}
+
+}  // namespace tracked_planner::physics

@@ -1,0 +1,128 @@
+#include "tracked_planner/physics/vehicle_model.h"
+
+#include "tracked_planner/common/status.h"
+
+namespace tracked_planner::physics {
+
+std::string toString(ModelType model) { return model == ModelType::kChain ? "chain" : "surface"; }
+
+ModelType modelTypeFromString(const std::string& word) {
+  if (word == "chain") return ModelType::kChain;
+  if (word == "surface") return ModelType::kSurface;
+  throw Error(Status::kInvalidInput, "unknown track model '" + word + "' (expected chain or surface)");
+}
+
+Eigen::Matrix3d bodyRotation(dBodyID body) {
+  const dReal* r = dBodyGetRotation(body);
+  Eigen::Matrix3d m;
+  m << r[0], r[1], r[2], r[4], r[5], r[6], r[8], r[9], r[10];
+  return m;
+}
+
+Eigen::Vector3d bodyPosition(dBodyID body) {
+  const dReal* p = dBodyGetPosition(body);
+  return Eigen::Vector3d(p[0], p[1], p[2]);
+}
+
+VehicleModel::VehicleModel(OdeWorld& world, OctreeTerrain& terrain, const VehicleParams& params)
+    : world_(world), terrain_(terrain), params_(params) {
+  validateVehicleParams(params_);
+  contact_buffer_.resize(64);
+}
+
+dBodyID VehicleModel::addBody(const Eigen::Isometry3d& pose, const dMass& m) {
+  dBodyID body = dBodyCreate(world_.world());
+  dBodySetMass(body, &m);
+  const Eigen::Vector3d& t = pose.translation();
+  dBodySetPosition(body, t.x(), t.y(), t.z());
+  const Eigen::Quaterniond q(pose.rotation());
+  const dQuaternion dq = {q.w(), q.x(), q.y(), q.z()};
+  dBodySetQuaternion(body, dq);
+  dBodySetGyroscopicMode(body, 1);
+  bodies_.push_back(body);
+  rest_.push_back(pose);
+  return body;
+}
+
+dGeomID VehicleModel::addBox(dBodyID body, const Eigen::Vector3d& size, const Eigen::Vector3d& offset) {
+  dGeomID geom = dCreateBox(world_.space(), size.x(), size.y(), size.z());
+  dGeomSetBody(geom, body);
+  if (!offset.isZero()) dGeomSetOffsetPosition(geom, offset.x(), offset.y(), offset.z());
+  geoms_.push_back(geom);
+  return geom;
+}
+
+dGeomID VehicleModel::addCylinder(dBodyID body, double radius, double length) {
+  dGeomID geom = dCreateCylinder(world_.space(), radius, length);
+  dGeomSetBody(geom, body);
+  geoms_.push_back(geom);
+  return geom;
+}
+
+void VehicleModel::buildChassisAndFrames(double frame_mass, bool merge_frames) {
+  const VehicleParams& p = params_;
+  double x0 = 1e9, x1 = -1e9, z0 = 1e9, z1 = -1e9;
+  for (const WheelParams& w : p.wheels) {
+    x0 = std::min(x0, w.x);
+    x1 = std::max(x1, w.x);
+    z0 = std::min(z0, w.z);
+    z1 = std::max(z1, w.z);
+  }
+  const Eigen::Vector3d frame_size(std::max(0.1, x1 - x0), p.track.width, std::max(0.05, z1 - z0));
+  dMass m;
+  dMassSetBoxTotal(&m, p.chassis_mass, p.chassis_length, p.chassis_width, p.chassis_height);
+  if (merge_frames) {
+    // Side frames lumped into the chassis body: their mass moves the inertia, not the origin
+    // (the two frames are symmetric, so the centre of mass stays at base_link).
+    for (int side = 0; side < 2; ++side) {
+      dMass fm;
+      dMassSetBoxTotal(&fm, frame_mass, frame_size.x(), frame_size.y(), frame_size.z());
+      dMassTranslate(&fm, 0.0, sideSign(side) * p.track_y, 0.0);
+      dMassAdd(&m, &fm);
+    }
+    m.c[0] = m.c[1] = m.c[2] = 0.0;
+  }
+  chassis_ = addBody(Eigen::Isometry3d::Identity(), m);
+  chassis_geom_ = addBox(chassis_, Eigen::Vector3d(p.chassis_length, p.chassis_width, p.chassis_height),
+                         Eigen::Vector3d::Zero());
+  for (int side = 0; side < 2; ++side) {
+    if (merge_frames) {
+      frame_[side] = chassis_;
+      continue;
+    }
+    Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+    pose.translation() = Eigen::Vector3d(0.0, sideSign(side) * p.track_y, 0.0);
+    dMass fm;
+    dMassSetBoxTotal(&fm, frame_mass, frame_size.x(), frame_size.y(), frame_size.z());
+    frame_[side] = addBody(pose, fm);
+    // The side frame is rigid with the chassis.
+    dJointID fixed = dJointCreateFixed(world_.world(), nullptr);
+    dJointAttach(fixed, frame_[side], chassis_);
+    dJointSetFixed(fixed);
+  }
+}
+
+int VehicleModel::terrainContacts(dGeomID geom) {
+  const int max = static_cast<int>(contact_buffer_.size());
+  return dCollide(geom, terrain_.geom(), max, contact_buffer_.data(), sizeof(dContactGeom));
+}
+
+void VehicleModel::addTerrainContacts(int count, dBodyID body, const ContactMaterial& material,
+                                      const Eigen::Vector3d* axis_world, double motion) {
+  for (int i = 0; i < count; ++i) {
+    const dContactGeom& g = contact_buffer_[i];
+    if (axis_world) {
+      const Eigen::Vector3d n(g.normal[0], g.normal[1], g.normal[2]);
+      Eigen::Vector3d t = *axis_world - axis_world->dot(n) * n;
+      const double len = t.norm();
+      if (len > 1e-3) {
+        t /= len;
+        world_.addContact(g, body, nullptr, material, &t, motion * axis_world->dot(t));
+        continue;
+      }
+    }
+    world_.addContact(g, body, nullptr, material);
+  }
+}
+
+}  // namespace tracked_planner::physics

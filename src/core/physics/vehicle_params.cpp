@@ -1,0 +1,120 @@
+#include "tracked_planner/physics/vehicle_params.h"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "tracked_planner/common/status.h"
+#include "tracked_planner/physics/track_path.h"
+
+namespace tracked_planner::physics {
+namespace {
+
+[[noreturn]] void fail(const std::string& what) {
+  throw Error(Status::kInvalidInput, "bad vehicle parameters: " + what);
+}
+
+void requirePositive(double value, const char* name) {
+  if (!std::isfinite(value) || value <= 0.0) {
+    std::ostringstream msg;
+    msg << name << " must be positive and finite (got " << value << ")";
+    fail(msg.str());
+  }
+}
+
+}  // namespace
+
+std::string toString(WheelRole role) {
+  switch (role) {
+    case WheelRole::kSprocket: return "sprocket";
+    case WheelRole::kIdler: return "idler";
+    case WheelRole::kRoadWheel: return "road_wheel";
+  }
+  return "road_wheel";
+}
+
+double VehicleParams::pitchRadius() const {
+  return (wheels.empty() ? 0.0 : wheels.front().radius) + 0.5 * track.element_thickness;
+}
+
+double VehicleParams::groundOffset() const {
+  double min_z = std::numeric_limits<double>::infinity();
+  for (const WheelParams& w : wheels) min_z = std::min(min_z, w.z);
+  return -min_z + pitchRadius() + 0.5 * track.element_thickness + track.grouser_height;
+}
+
+double VehicleParams::trackHeight() const {
+  double min_z = std::numeric_limits<double>::infinity();
+  double max_z = -min_z;
+  for (const WheelParams& w : wheels) {
+    min_z = std::min(min_z, w.z);
+    max_z = std::max(max_z, w.z);
+  }
+  return max_z - min_z + 2.0 * (pitchRadius() + 0.5 * track.element_thickness + track.grouser_height);
+}
+
+void validateVehicleParams(const VehicleParams& p) {
+  requirePositive(p.chassis_length, "chassis_length");
+  requirePositive(p.chassis_width, "chassis_width");
+  requirePositive(p.chassis_height, "chassis_height");
+  requirePositive(p.chassis_mass, "chassis_mass");
+  requirePositive(p.track_y, "track_y");
+  const TrackParams& t = p.track;
+  if (t.element_count < 4 || t.element_count > 1000) {
+    fail("track element_count must be in [4, 1000] (got " + std::to_string(t.element_count) + ")");
+  }
+  requirePositive(t.element_thickness, "track element_thickness");
+  if (!std::isfinite(t.grouser_height) || t.grouser_height < 0.0) fail("grouser_height must be >= 0");
+  requirePositive(t.grouser_thickness, "track grouser_thickness");
+  requirePositive(t.width, "track width");
+  requirePositive(t.element_mass, "track element_mass");
+  requirePositive(t.track_body_mass, "track track_body_mass");
+  requirePositive(t.max_speed, "track max_speed");
+  requirePositive(t.max_torque, "track max_torque");
+  if (!std::isfinite(t.element_length) || t.element_length < 0.0) {
+    fail("track element_length must be >= 0 (0 = automatic)");
+  }
+  if (p.track_y - 0.5 * t.width < 0.5 * p.chassis_width - 1e-9) {
+    fail("tracks overlap the chassis (track_y - width/2 < chassis_width/2)");
+  }
+  int sprockets = 0;
+  int idlers = 0;
+  for (const WheelParams& w : p.wheels) {
+    if (!std::isfinite(w.x) || !std::isfinite(w.z)) fail("wheel position must be finite");
+    if (!std::isfinite(w.radius) || w.radius <= 0.0) {
+      std::ostringstream msg;
+      msg << toString(w.role) << " radius must be positive (got " << w.radius << ")";
+      fail(msg.str());
+    }
+    requirePositive(w.mass, "wheel mass");
+    if (std::abs(w.radius - p.wheels.front().radius) > 1e-9) {
+      fail("all track wheels must share one radius (the chain wraps them all)");
+    }
+    sprockets += w.role == WheelRole::kSprocket;
+    idlers += w.role == WheelRole::kIdler;
+  }
+  if (sprockets != 1) fail("a track needs exactly one sprocket (got " + std::to_string(sprockets) + ")");
+  if (idlers < 1) fail("a track needs at least one idler");
+  const double radius = p.wheels.front().radius;
+  std::vector<Eigen::Vector2d> centres;
+  for (const WheelParams& w : p.wheels) centres.emplace_back(w.x, w.z);
+  const TrackPath path(centres, p.pitchRadius());
+  for (size_t i = 0; i < centres.size(); ++i) {
+    for (size_t j = i + 1; j < centres.size(); ++j) {
+      if ((centres[i] - centres[j]).norm() < 2.0 * radius) fail("track wheels overlap");
+    }
+  }
+  const double pitch = path.length() / t.element_count;
+  const double length = t.element_length > 0.0 ? t.element_length : 0.95 * pitch;
+  if (length > 2.0 * M_PI * radius) fail("element longer than the wheel circumference");
+  if (length > pitch * 1.0001) {
+    std::ostringstream msg;
+    msg << "element_length " << length << " exceeds the chain pitch " << pitch
+        << " (track loop " << path.length() << " m / " << t.element_count << " elements)";
+    fail(msg.str());
+  }
+  if (pitch > 1.2 * p.pitchRadius()) fail("too few elements: the chain pitch is too long to wrap the wheels");
+  if (t.grouser_thickness > length) fail("grouser_thickness exceeds the element length");
+}
+
+}  // namespace tracked_planner::physics

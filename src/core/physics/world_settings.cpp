@@ -1,0 +1,40 @@
+#include "tracked_planner/physics/world_settings.h"
+
+#include <cmath>
+#include <string>
+
+#include "tracked_planner/common/status.h"
+
+namespace tracked_planner::physics {
+namespace {
+
+void check(bool ok, const std::string& what) {
+  if (!ok) throw Error(Status::kInvalidInput, "bad world settings: " + what);
+}
+
+void checkMaterial(const ContactMaterial& m, const std::string& name) {
+  check(std::isfinite(m.mu) && m.mu >= 0.0, name + ".mu must be >= 0");
+  check(std::isfinite(m.mu2) && m.mu2 >= 0.0, name + ".mu2 must be >= 0");
+  check(std::isfinite(m.soft_erp) && m.soft_erp > 0.0 && m.soft_erp <= 1.0, name + ".soft_erp must be in (0, 1]");
+  check(std::isfinite(m.soft_cfm) && m.soft_cfm >= 0.0, name + ".soft_cfm must be >= 0");
+}
+
+}  // namespace
+
+void validateWorldSettings(const WorldSettings& s) {
+  check(std::isfinite(s.step) && s.step > 0.0 && s.step <= 0.05, "step must be in (0, 0.05] s");
+  check(s.iterations >= 1 && s.iterations <= 1000, "iterations must be in [1, 1000]");
+  check(std::isfinite(s.erp) && s.erp > 0.0 && s.erp <= 1.0, "erp must be in (0, 1]");
+  check(std::isfinite(s.cfm) && s.cfm >= 0.0, "cfm must be >= 0");
+  check(std::isfinite(s.gravity), "gravity must be finite");
+  check(std::isfinite(s.surface_layer) && s.surface_layer >= 0.0, "surface_layer must be >= 0");
+  check(std::isfinite(s.max_correcting_vel) && s.max_correcting_vel > 0.0, "max_correcting_vel must be > 0");
+  check(s.max_contacts_per_geom >= 1 && s.max_contacts_per_geom <= 64, "max_contacts_per_geom must be in [1, 64]");
+  check(std::isfinite(s.settle_time) && s.settle_time >= 0.0, "settle_time must be >= 0");
+  checkMaterial(s.track_terrain, "track_terrain");
+  checkMaterial(s.wheel_track, "wheel_track");
+  checkMaterial(s.chassis_terrain, "chassis_terrain");
+  checkMaterial(s.default_material, "default");
+}
+
+}  // namespace tracked_planner::physics
