@@ -1,0 +1,95 @@
+#pragma once
+
+#include <string>
+
+namespace YAML {
+class Node;
+}
+
+namespace tracked_planner::traversability {
+
+/// @brief Parameters of the terrain heuristic; `config/traversability.yaml` mirrors them.
+///
+/// Lengths are in metres, angles in degrees. The robot limits live here until a shared robot
+/// description exists; the defaults describe a rescue UGV (0.6 x 0.5 m tracked base).
+struct TraversabilitySettings {
+  // --- Robot limits (hard) ---
+  /// @brief Steepest terrain the robot may drive on (normal tilt), degrees.
+  double max_slope_deg = 35.0;
+  /// @brief Highest step the tracks can climb (or descend) between neighbouring points.
+  double max_step = 0.2;
+  /// @brief Free height the body needs above the contact surface.
+  double min_clearance = 0.5;
+  /// @brief Footprint length (along the tracks).
+  double footprint_length = 0.6;
+  /// @brief Footprint width (across the tracks); half of it is the hard obstacle inflation.
+  double footprint_width = 0.5;
+
+  /// @brief Fraction of the columns within half the footprint width that must hold surface
+  /// near the local plane (within max_step) for the robot to stand; rejects pole and wall tops.
+  double min_support = 0.5;
+
+  /// @brief Occupied voxels in the body band (above max_step, below min_clearance over the
+  /// local plane) within half the footprint width that make a point an obstacle; 1 is
+  /// strictest, more tolerates isolated returns (vegetation, noise) of real scans.
+  int min_obstacle_voxels = 2;
+
+  // --- Surface extraction ---
+  /// @brief Treat unknown voxels above the ground as free (builtin worlds store only occupied
+  /// voxels); false demands known free space for the whole clearance.
+  bool unknown_is_free = true;
+  /// @brief Free height above which clearance costs nothing.
+  double preferred_clearance = 0.8;
+
+  // --- Normals and classification ---
+  /// @brief Radius of the PCL normal/roughness neighbourhood; about half the footprint so a
+  /// climbable step tilts normals less than max_slope.
+  double normal_radius = 0.3;
+  /// @brief Fewer neighbours than this gives no reliable plane: the point is an obstacle.
+  int min_normal_neighbours = 4;
+  /// @brief Normals tilted less than this are "flat".
+  double flat_slope_deg = 10.0;
+  /// @brief Height jump w.r.t. the local plane that makes a point a "step edge" (raised to
+  /// 1.5 voxels on coarse maps so voxel quantisation of ramps is not mistaken for steps).
+  double step_edge_height = 0.08;
+  /// @brief Plane-fit residual (std. dev.) at which the roughness cost saturates.
+  double max_roughness = 0.1;
+
+  // --- Per-point cost = 1 + sum of weighted, normalised terms ---
+  double slope_weight = 1.0;      ///< @brief Weight of (slope / max_slope)^2.
+  double roughness_weight = 1.0;  ///< @brief Weight of min(roughness / max_roughness, 1).
+  double step_weight = 1.0;       ///< @brief Weight of step_height / max_step.
+  double clearance_weight = 0.5;  ///< @brief Weight of the clearance deficit in [0, 1].
+  double proximity_weight = 0.5;  ///< @brief Weight of obstacle proximity in the soft zone.
+
+  // --- Graph ---
+  /// @brief Horizontal neighbour radius in voxels; only primitive grid offsets are used, so
+  /// 2.3 gives a 16-connected graph (metric error <= 2.7 % on flat ground).
+  /// Directions are primitive offsets within this radius.
+  double edge_radius_voxels = 2.3;
+
+  /// @brief Longest scan hole (m) an edge may bridge: an edge goes to the first column along
+  /// its direction with surface on the same level, if that is at most this far.
+  double max_gap = 0.4;
+  /// @brief Extra relative cost of an edge across a hole (unknown terrain).
+  double gap_weight = 0.5;
+
+  // --- Lookup and goal ---
+  /// @brief h(p) is "unknown" when no traversable vertex is within this distance of p.
+  double lookup_max_distance = 0.5;
+  /// @brief A goal is snapped to the nearest traversable vertex within this distance.
+  double goal_snap_tolerance = 0.5;
+
+  /// @brief Throws Error(kInvalidInput) naming the first bad value.
+  void validate() const;
+};
+
+/// @brief Reads settings from a YAML node (missing keys keep their defaults, unknown keys are
+/// rejected) and validates them; throws Error(kInvalidInput).
+TraversabilitySettings traversabilitySettingsFromYaml(const YAML::Node& node);
+
+/// @brief Loads and validates a YAML file (top level or under a `traversability:` key);
+/// throws Error(kInvalidInput) for a missing file, bad syntax or bad values.
+TraversabilitySettings loadTraversabilitySettings(const std::string& path);
+
+}  // namespace tracked_planner::traversability

@@ -1,0 +1,148 @@
+#include "tracked_planner/traversability/terrain_classification.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "tracked_planner/traversability/column_offsets.h"
+
+namespace tracked_planner::traversability {
+
+const char* toString(TerrainClass c) {
+  switch (c) {
+    case TerrainClass::kFlat:
+      return "flat";
+    case TerrainClass::kSlope:
+      return "slope";
+    case TerrainClass::kStepEdge:
+      return "step_edge";
+    case TerrainClass::kObstacle:
+      return "obstacle";
+  }
+  return "obstacle";
+}
+
+TerrainAttributes classifyTerrain(const Surface& surface, const SurfaceNormals& normals,
+                                  const OccupancyColumns& columns,
+                                  const TraversabilitySettings& settings) {
+  constexpr float kInf = std::numeric_limits<float>::infinity();
+  constexpr double kRadToDeg = 180.0 / M_PI;
+  constexpr double kEps = 1e-4;
+  const size_t n = surface.size();
+  const double res = columns.resolution();
+  const int ny = columns.sizeY();
+
+  const double r_hard = 0.5 * settings.footprint_width;
+  const double r_soft = 0.5 * std::hypot(settings.footprint_length, settings.footprint_width);
+  auto body_offsets = columnOffsetsWithin(r_soft, res);
+  // Nearest first: the first collision found is the obstacle distance.
+  std::stable_sort(body_offsets.begin(), body_offsets.end(),
+                   [](const ColumnOffset& a, const ColumnOffset& b) { return a.distance < b.distance; });
+  const auto support_offsets = columnOffsetsWithin(r_hard, res);
+  const auto adjacent = columnOffsetsWithin(res * std::sqrt(2.0), res);
+  const double step_edge = std::max(settings.step_edge_height, 1.5 * res);
+  const double quantisation = res / std::sqrt(12.0);
+  const double clearance_span = settings.preferred_clearance - settings.min_clearance;
+
+  TerrainAttributes a;
+  a.classes.assign(n, TerrainClass::kObstacle);
+  a.cost.assign(n, kInf);
+  a.slope_deg.assign(n, 90.0F);
+  a.step_height.assign(n, 0.0F);
+  a.obstacle_distance.assign(n, kInf);
+  a.support.assign(n, 0.0F);
+
+  for (size_t i = 0; i < n; ++i) {
+    const Eigen::Vector3f& nrm = normals.normals[i];
+    if (nrm.z() <= 0.0F) continue;  // no plane: cannot stand here
+    const double slope = std::acos(std::min(1.0F, nrm.z())) * kRadToDeg;
+    a.slope_deg[i] = static_cast<float>(slope);
+    const double nz = std::max(static_cast<double>(nrm.z()), 0.05);
+    const double gx = -nrm.x() / nz;  // plane height gradient
+    const double gy = -nrm.y() / nz;
+    const int cx = static_cast<int>(surface.column[i] / ny);
+    const int cy = static_cast<int>(surface.column[i] % ny);
+    const double z = surface.points[i].z();
+
+    // Distance at which the body band holds min_obstacle_voxels voxels: isolated returns
+    // (vegetation, noise) below that count do not block.
+    double obstacle = kInf;
+    int found = 0;
+    for (const auto& o : body_offsets) {
+      if (!columns.contains(cx + o.dx, cy + o.dy)) continue;
+      const size_t col = columns.index(cx + o.dx, cy + o.dy);
+      const double plane = z + (gx * o.dx + gy * o.dy) * res;
+      found += columns.countInBand(col, plane + settings.max_step + kEps,
+                                   plane + settings.min_clearance - kEps,
+                                   settings.min_obstacle_voxels - found);
+      if (found >= settings.min_obstacle_voxels) {
+        obstacle = o.distance;
+        break;
+      }
+    }
+    a.obstacle_distance[i] = static_cast<float>(obstacle);
+
+    // Support: columns under the inscribed footprint with surface on (about) the same plane.
+    int supported = 0, total = 0;
+    for (const auto& o : support_offsets) {
+      ++total;
+      if (!columns.contains(cx + o.dx, cy + o.dy)) continue;
+      const size_t col = columns.index(cx + o.dx, cy + o.dy);
+      const double plane = z + (gx * o.dx + gy * o.dy) * res;
+      for (uint32_t j = surface.column_begin[col]; j < surface.column_begin[col + 1]; ++j) {
+        if (std::abs(surface.points[j].z() - plane) <= settings.max_step) {
+          ++supported;
+          break;
+        }
+      }
+    }
+    a.support[i] = static_cast<float>(supported) / static_cast<float>(total);
+    const bool supported_enough = supported >= settings.min_support * total - 1e-9;
+
+    double step = 0.0;
+    for (const auto& o : adjacent) {
+      if ((o.dx == 0 && o.dy == 0) || !columns.contains(cx + o.dx, cy + o.dy)) continue;
+      const size_t col = columns.index(cx + o.dx, cy + o.dy);
+      const double plane = z + (gx * o.dx + gy * o.dy) * res;
+      for (uint32_t j = surface.column_begin[col]; j < surface.column_begin[col + 1]; ++j) {
+        const double zj = surface.points[j].z();
+        if (std::abs(zj - z) > settings.max_step + res) continue;  // another level or a cliff
+        step = std::max(step, std::abs(zj - plane));
+      }
+    }
+    a.step_height[i] = static_cast<float>(step);
+
+    if (slope > settings.max_slope_deg || obstacle <= r_hard + 1e-9 || !supported_enough) {
+      continue;  // obstacle
+    }
+    if (step > step_edge) {
+      a.classes[i] = TerrainClass::kStepEdge;
+    } else if (slope > settings.flat_slope_deg) {
+      a.classes[i] = TerrainClass::kSlope;
+    } else {
+      a.classes[i] = TerrainClass::kFlat;
+    }
+
+    const double slope_term = slope / settings.max_slope_deg;
+    // Voxel quantisation of a smooth tilted plane alone leaves a residual of about res/sqrt(12).
+    const double roughness = std::max(0.0, normals.roughness[i] - quantisation);
+    const double rough_term = std::min(roughness / settings.max_roughness, 1.0);
+    const double step_term = std::min(step / std::max(settings.max_step, 1e-3), 1.0);
+    const double clearance_term =
+        clearance_span > 0.0
+            ? std::clamp((settings.preferred_clearance - surface.clearance[i]) / clearance_span,
+                         0.0, 1.0)
+            : 0.0;
+    const double proximity_term =
+        obstacle < r_soft + 1e-9 ? std::clamp((r_soft - obstacle) / (r_soft - r_hard), 0.0, 1.0)
+                                 : 0.0;
+    a.cost[i] = static_cast<float>(1.0 + settings.slope_weight * slope_term * slope_term +
+                                   settings.roughness_weight * rough_term +
+                                   settings.step_weight * step_term +
+                                   settings.clearance_weight * clearance_term +
+                                   settings.proximity_weight * proximity_term);
+  }
+  return a;
+}
+
+}  // namespace tracked_planner::traversability

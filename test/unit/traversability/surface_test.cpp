@@ -1,0 +1,118 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "test_worlds.h"
+#include "tracked_planner/common/status.h"
+#include "tracked_planner/traversability/normal_estimation.h"
+#include "tracked_planner/traversability/occupancy_columns.h"
+#include "tracked_planner/traversability/surface_extraction.h"
+#include "tracked_planner/traversability/terrain_classification.h"
+
+namespace tracked_planner::traversability {
+namespace {
+
+using test::addGround;
+using test::fillBox;
+using test::finish;
+
+size_t pointsInColumn(const Surface& s, const OccupancyColumns& c, double x, double y) {
+  int cx = 0, cy = 0;
+  if (!c.columnOf(x, y, &cx, &cy)) return 0;
+  const size_t col = c.index(cx, cy);
+  return s.column_begin[col + 1] - s.column_begin[col];
+}
+
+TEST(Surface, FlatGroundGivesOnePointPerColumnAtTheTop) {
+  octomap::OcTree tree(0.1);
+  addGround(tree, 0.0, 2.0, 0.0, 1.0);
+  finish(tree);
+  const auto columns = OccupancyColumns::fromOctree(tree);
+  EXPECT_EQ(columns.numOccupiedVoxels(), 20u * 10u * 2u);
+  EXPECT_EQ(columns.numRuns(), 200u);
+  const Surface s = extractSurface(tree, columns, {});
+  ASSERT_EQ(s.size(), 200u);
+  for (size_t i = 0; i < s.size(); ++i) {
+    EXPECT_NEAR(s.points[i].z(), 0.0, 1e-5);
+    EXPECT_TRUE(std::isinf(s.clearance[i]));
+  }
+}
+
+TEST(Surface, FloorUnderAFloorIsKeptLowCeilingIsNot) {
+  octomap::OcTree tree(0.1);
+  addGround(tree, 0.0, 3.0, 0.0, 1.0);
+  fillBox(tree, {0.0, 0.0, 0.8}, {1.0, 1.0, 1.0});  // floor with 0.8 m headroom
+  fillBox(tree, {2.0, 0.0, 0.3}, {3.0, 1.0, 0.5});  // slab with 0.3 m headroom
+  finish(tree);
+  const auto columns = OccupancyColumns::fromOctree(tree);
+  const Surface s = extractSurface(tree, columns, {});
+  EXPECT_EQ(pointsInColumn(s, columns, 0.55, 0.55), 2u);  // ground and upper floor
+  EXPECT_EQ(pointsInColumn(s, columns, 1.55, 0.55), 1u);  // open ground
+  EXPECT_EQ(pointsInColumn(s, columns, 2.55, 0.55), 1u);  // only the slab top
+  int cx = 0, cy = 0;
+  ASSERT_TRUE(columns.columnOf(0.55, 0.55, &cx, &cy));
+  const uint32_t lower = s.column_begin[columns.index(cx, cy)];
+  EXPECT_NEAR(s.points[lower].z(), 0.0, 1e-5);
+  EXPECT_NEAR(s.clearance[lower], 0.8, 1e-5);
+  EXPECT_NEAR(s.points[lower + 1].z(), 1.0, 1e-5);
+}
+
+TEST(Surface, UnknownSpaceCanBeTreatedAsOccupied) {
+  octomap::OcTree tree(0.1);
+  addGround(tree, 0.0, 2.0, 0.0, 1.0);
+  finish(tree);
+  TraversabilitySettings conservative;
+  conservative.unknown_is_free = false;
+  const auto columns = OccupancyColumns::fromOctree(tree);
+  EXPECT_THROW(extractSurface(tree, columns, conservative), Error);  // nothing known free
+
+  // Mark the air above half of the ground as known free.
+  for (double x = 0.05; x < 1.0; x += 0.1) {
+    for (double y = 0.05; y < 1.0; y += 0.1) {
+      for (double z = 0.05; z < 1.0; z += 0.1) tree.updateNode(x, y, z, false);
+    }
+  }
+  const auto columns2 = OccupancyColumns::fromOctree(tree);
+  const Surface s = extractSurface(tree, columns2, conservative);
+  EXPECT_EQ(s.size(), 100u);
+  for (const auto& p : s.points) EXPECT_LT(p.x(), 1.0);
+}
+
+TEST(Surface, NormalsAndClassesOnARampAndAWall) {
+  const double res = 0.05;
+  octomap::OcTree tree(res);
+  addGround(tree, -2.0, 4.0, -2.0, 2.0);
+  // A 20 degree ramp rising along +x for x in [0, 2].
+  for (double x = 0.0; x < 2.0; x += res) {
+    fillBox(tree, {x, -2.0, 0.0}, {x + res, 2.0, (x + res) * std::tan(20.0 * M_PI / 180.0)});
+  }
+  fillBox(tree, {-2.0, -2.0, 0.0}, {-1.5, 2.0, 1.0});  // a wall at the back
+  finish(tree);
+  const TraversabilitySettings s;
+  const auto columns = OccupancyColumns::fromOctree(tree);
+  const Surface surface = extractSurface(tree, columns, s);
+  const SurfaceNormals normals = estimateNormals(surface, columns, s);
+  const TerrainAttributes a = classifyTerrain(surface, normals, columns, s);
+
+  auto vertexAt = [&](double x, double y) {
+    int cx = 0, cy = 0;
+    EXPECT_TRUE(columns.columnOf(x, y, &cx, &cy));
+    return surface.column_begin[columns.index(cx, cy)];
+  };
+  const uint32_t flat = vertexAt(-0.8, 0.0);
+  EXPECT_EQ(a.classes[flat], TerrainClass::kFlat);
+  EXPECT_NEAR(a.cost[flat], 1.0, 1e-3);
+  EXPECT_NEAR(normals.normals[flat].z(), 1.0, 1e-4);
+
+  const uint32_t ramp = vertexAt(1.0, 0.0);
+  EXPECT_EQ(a.classes[ramp], TerrainClass::kSlope);
+  EXPECT_NEAR(a.slope_deg[ramp], 20.0, 3.0);
+  EXPECT_GT(a.cost[ramp], 1.0);
+
+  EXPECT_EQ(a.classes[vertexAt(-1.4, 0.0)], TerrainClass::kObstacle);  // against the wall
+  EXPECT_TRUE(std::isinf(a.cost[vertexAt(-1.4, 0.0)]));
+  EXPECT_NE(a.classes[vertexAt(-1.1, 0.0)], TerrainClass::kObstacle);  // half a width away
+}
+
+}  // namespace
+}  // namespace tracked_planner::traversability
