@@ -13,6 +13,10 @@ track:
   track_body_mass: 2.0       # side frame carrying the wheels (kg)
   max_speed: 1.0             # motor speed limit (m/s)
   max_torque: 60.0           # sprocket motor torque limit (N m)
+  max_backbend: 0.15         # largest backward bend between two links (rad)
+  tension: 600.0             # chain pretension from the idler's tensioner spring (N)
+  tensioner_stiffness: 5.0e4 # tensioner spring (N/m)
+  tensioner_damping: 500.0   # tensioner damping (N s/m)
 
 world:
   step: 0.01                 # fixed step (s)

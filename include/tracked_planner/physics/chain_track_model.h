@@ -11,7 +11,8 @@ namespace tracked_planner::physics {
 
 /// @brief The faithful model: per track a side frame carrying the wheels on hinges and a closed
 /// chain of identical grousered elements (plate box + grouser box) joined by hinges, each held
-/// on the track plane by a PlanarJoint. The sprocket's hinge motor (velocity target from the
+/// on the track plane by a PlanarJoint. Idlers sit on spring tensioners (hinge2 suspension)
+/// that keep the chain pretensioned. The sprocket's hinge motor (velocity target from the
 /// commanded speed, torque limited) drives the chain through wheel-element friction contacts.
 class ChainTrackModel : public VehicleModel {
  public:
@@ -47,11 +48,14 @@ class ChainTrackModel : public VehicleModel {
   };
 
   double pitch_ = 0.0;
-  double drive_radius_ = 0.0;  ///< Wheel contact radius: track speed = sprocket rate x this.
+  double drive_radius_ = 0.0;
+  OctreeTerrain::NormalMode grouser_mode_ = OctreeTerrain::NormalMode::kSurface;
+  OctreeTerrain::NormalMode plate_mode_ = OctreeTerrain::NormalMode::kKeepRobotFaces;  ///< Wheel contact radius: track speed = sprocket rate x this.
   std::vector<Wheel> wheels_[2];
   std::vector<Element> chain_[2];
   std::vector<dBodyID> elements_[2];
   std::vector<dJointID> hinges_;
+  std::vector<dJointID> tensioners_;
   std::vector<std::unique_ptr<PlanarJoint>> planar_;
   dJointID sprocket_[2] = {nullptr, nullptr};
 };

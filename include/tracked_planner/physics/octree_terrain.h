@@ -16,11 +16,18 @@ namespace tracked_planner::physics {
 /// Colliding a robot geom with it visits only the occupied leaves inside that geom's AABB
 /// (octomap's bbx leaf iterator, O(log n + k)), collides a scratch box of each leaf's size
 /// against the geom with ODE's own box/cylinder/sphere colliders, and keeps the deepest
-/// contacts. Each contact normal is replaced by the leaf's surface normal estimated from its
-/// 26-neighbourhood occupancy (cached), so the voxel staircase of a ramp acts as the ramp and
-/// seams between floor voxels do not snag. The octree is shared, never copied.
+/// contacts. Contacts on voxel faces get the leaf's surface normal estimated from its
+/// 26-neighbourhood occupancy (cached), so the voxel staircase of a ramp acts as the ramp, and
+/// contacts on faces buried in the solid are dropped, so seams between floor voxels do not
+/// snag. A robot box face resting on a voxel edge keeps its own normal (a belt on a step edge
+/// is pushed along its face normal). The octree is shared, never copied.
 class OctreeTerrain {
  public:
+  /// @brief How contact normals are chosen (set before colliding a geom).
+  enum class NormalMode {
+    kKeepRobotFaces,  ///< Robot box faces keep their normal, voxel faces get the surface normal.
+    kSurface,         ///< Always the surface normal: small features (grousers) see a smooth map.
+  };
   /// @brief Counters for the benchmark.
   struct Stats {
     std::uint64_t queries = 0;
@@ -44,6 +51,8 @@ class OctreeTerrain {
   bool occupied(const Eigen::Vector3d& point) const;
   /// @brief Collides `other` with the occupied leaves in its AABB (normal points into the terrain).
   int collide(dGeomID other, int max_contacts, dContactGeom* contacts, int skip);
+  /// @brief Normal mode for the next collide() calls.
+  void setNormalMode(NormalMode mode) { normal_mode_ = mode; }
   /// @brief Maximum contacts kept per collide() call.
   void setMaxContacts(int max_contacts) { max_contacts_ = max_contacts; }
   /// @brief Query counters since construction.
@@ -56,6 +65,7 @@ class OctreeTerrain {
   dGeomID geom_ = nullptr;
   dGeomID scratch_ = nullptr;
   int max_contacts_ = 6;
+  NormalMode normal_mode_ = NormalMode::kKeepRobotFaces;
   Stats stats_;
   std::unordered_map<std::uint64_t, Eigen::Vector3f> normal_cache_;
   std::vector<dContactGeom> buffer_;

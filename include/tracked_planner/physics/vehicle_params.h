@@ -29,21 +29,25 @@ struct TrackParams {
   double track_body_mass = 2.0;    ///< Mass of the side frame carrying the wheels (kg).
   double max_speed = 1.0;          ///< Motor speed limit (m/s); commands are clamped to it.
   double max_torque = 60.0;        ///< Sprocket motor torque limit (N m).
-  double max_force = 700.0;        ///< Surface model: drive force limit per track (N).
+  double max_backbend = 0.15;      ///< Largest backward bend between two links (rad).
+  double tension = 600.0;          ///< Chain pretension set by the idler's tensioner spring (N).
+  double tensioner_stiffness = 5e4;  ///< Tensioner spring along the idler's travel (N/m).
+  double tensioner_damping = 500.0;  ///< Tensioner damping (N s/m).
 };
 
 /// @brief The whole vehicle: chassis box, track side frames, wheels (from the URDF) and tracks.
 struct VehicleParams {
-  double chassis_length = 0.60;  ///< Chassis box along x (m).
+  double chassis_length = 0.40;  ///< Chassis box along x (m).
   double chassis_width = 0.32;   ///< Chassis box along y (m).
-  double chassis_height = 0.14;  ///< Chassis box along z (m).
+  double chassis_height = 0.12;  ///< Chassis box along z (m).
+  double chassis_z = 0.03;       ///< Chassis box centre above base_link (m); base_link is the CoM.
   double chassis_mass = 25.0;    ///< Chassis mass (kg).
   double track_y = 0.23;         ///< Lateral offset of each track's centre plane (m).
   /// Wheels of one track (mirrored to the other side); exactly one sprocket, at least one idler.
   std::vector<WheelParams> wheels{
-      {WheelRole::kSprocket, -0.22, -0.03, 0.08, 2.0},
-      {WheelRole::kRoadWheel, 0.05, -0.03, 0.08, 1.5},
-      {WheelRole::kIdler, 0.28, 0.12, 0.08, 1.5},
+      {WheelRole::kSprocket, -0.22, -0.06, 0.08, 2.0},
+      {WheelRole::kRoadWheel, 0.05, -0.06, 0.08, 1.5},
+      {WheelRole::kIdler, 0.28, 0.10, 0.08, 1.5},
   };
   TrackParams track;
 

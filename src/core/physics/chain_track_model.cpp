@@ -47,14 +47,40 @@ ChainTrackModel::ChainTrackModel(OdeWorld& world, OctreeTerrain& terrain, const 
       wheel.role = w.role;
       wheel.body = addBody(pose, m);
       wheel.geom = addCylinder(wheel.body, wheel_contact_radius, t.width);
-      wheel.hinge = dJointCreateHinge(world_.world(), nullptr);
-      dJointAttach(wheel.hinge, wheel.body, frame_[side]);
-      dJointSetHingeAnchor(wheel.hinge, w.x, y, w.z);
-      dJointSetHingeAxis(wheel.hinge, 0.0, 1.0, 0.0);
-      if (w.role == WheelRole::kSprocket) {
-        sprocket_[side] = wheel.hinge;
-        dJointSetHingeParam(wheel.hinge, dParamFMax, t.max_torque);
-        dJointSetHingeParam(wheel.hinge, dParamVel, 0.0);
+      if (w.role == WheelRole::kIdler) {
+        // Tensioner: a hinge2 whose suspension (along axis 1, the idler's travel away from the
+        // other axles) is a spring-damper; its rest point lies tension/stiffness further out,
+        // so the chain built around the nominal idler position starts pretensioned.
+        Eigen::Vector2d centroid = Eigen::Vector2d::Zero();
+        for (const Eigen::Vector2d& c : centres) centroid += c / static_cast<double>(centres.size());
+        const Eigen::Vector2d dir = (Eigen::Vector2d(w.x, w.z) - centroid).normalized();
+        const double preload = t.tension / t.tensioner_stiffness;
+        const Eigen::Vector3d out(w.x + preload * dir.x(), y, w.z + preload * dir.y());
+        dBodySetPosition(wheel.body, out.x(), out.y(), out.z());
+        wheel.hinge = dJointCreateHinge2(world_.world(), nullptr);
+        dJointAttach(wheel.hinge, frame_[side], wheel.body);
+        dJointSetHinge2Anchor(wheel.hinge, out.x(), out.y(), out.z());
+        const dReal axis1[3] = {dir.x(), 0.0, dir.y()};
+        const dReal axis2[3] = {0.0, 1.0, 0.0};
+        dJointSetHinge2Axes(wheel.hinge, axis1, axis2);
+        dJointSetHinge2Param(wheel.hinge, dParamLoStop, 0.0);
+        dJointSetHinge2Param(wheel.hinge, dParamHiStop, 0.0);
+        const double h = world_.settings().step;
+        const double hk = h * t.tensioner_stiffness;
+        dJointSetHinge2Param(wheel.hinge, dParamSuspensionERP, hk / (hk + t.tensioner_damping));
+        dJointSetHinge2Param(wheel.hinge, dParamSuspensionCFM, 1.0 / (hk + t.tensioner_damping));
+        dBodySetPosition(wheel.body, w.x, y, w.z);
+        tensioners_.push_back(wheel.hinge);
+      } else {
+        wheel.hinge = dJointCreateHinge(world_.world(), nullptr);
+        dJointAttach(wheel.hinge, wheel.body, frame_[side]);
+        dJointSetHingeAnchor(wheel.hinge, w.x, y, w.z);
+        dJointSetHingeAxis(wheel.hinge, 0.0, 1.0, 0.0);
+        if (w.role == WheelRole::kSprocket) {
+          sprocket_[side] = wheel.hinge;
+          dJointSetHingeParam(wheel.hinge, dParamFMax, t.max_torque);
+          dJointSetHingeParam(wheel.hinge, dParamVel, 0.0);
+        }
       }
       wheels_[side].push_back(wheel);
     }
@@ -94,6 +120,14 @@ ChainTrackModel::ChainTrackModel(OdeWorld& world, OctreeTerrain& terrain, const 
       dJointAttach(hinge, chain_[side][i].body, chain_[side][(i + 1) % n].body);
       dJointSetHingeAnchor(hinge, h.x(), y, h.y());
       dJointSetHingeAxis(hinge, 0.0, 1.0, 0.0);
+      // Links bend freely around the wheels but resist backbend, as real track links do: an
+      // unsupported run otherwise folds around a step edge like a rope. ODE measures the angle
+      // from the built pose, positive when the chain wraps further (convex).
+      const Eigen::Vector2d d0 = (hinges[(i + 1) % n] - hinges[i]).normalized();
+      const Eigen::Vector2d d1 = (hinges[(i + 2) % n] - hinges[(i + 1) % n]).normalized();
+      const double bend0 = std::atan2(d0.x() * d1.y() - d0.y() * d1.x(), d0.dot(d1));
+      dJointSetHingeParam(hinge, dParamLoStop, -t.max_backbend - bend0);
+      dJointSetHingeParam(hinge, dParamHiStop, 0.5 * M_PI - bend0);
       hinges_.push_back(hinge);
     }
   }
@@ -112,6 +146,8 @@ void ChainTrackModel::prepareStep() {
   chassis_contact_ = chassis_hits > 0;
   addTerrainContacts(chassis_hits, chassis_, ws.chassis_terrain, nullptr);
   wheel_contact_ = false;
+  ContactMaterial tooth_material = ws.wheel_track;
+  tooth_material.mu = tooth_material.mu2 = dInfinity;
   for (int side = 0; side < 2; ++side) {
     for (const Wheel& w : wheels_[side]) {
       const int n = terrainContacts(w.geom);
@@ -124,13 +160,20 @@ void ChainTrackModel::prepareStep() {
       const Eigen::Vector3d along = bodyRotation(e.body).col(0);
       for (dGeomID g : {e.grouser, e.plate}) {
         if (!g) continue;
+        // Grousers are smaller than a voxel: they must not hook the voxel staircase of a slope.
+        terrain_.setNormalMode(g == e.grouser ? OctreeTerrain::NormalMode::kSurface
+                                              : OctreeTerrain::NormalMode::kKeepRobotFaces);
         const int n = terrainContacts(g);
         if (n > 0) addTerrainContacts(n, e.body, ws.track_terrain, &along);
       }
+      terrain_.setNormalMode(OctreeTerrain::NormalMode::kKeepRobotFaces);
       for (const Wheel& w : wheels_[side]) {
         if (!aabbOverlap(w.geom, e.plate)) continue;
         const int n = dCollide(w.geom, e.plate, 4, contact_buffer_.data(), sizeof(dContactGeom));
-        for (int i = 0; i < n; ++i) world_.addContact(contact_buffer_[i], w.body, e.body, ws.wheel_track);
+        // The sprocket's teeth engage the links: no slip while in contact (unbounded friction);
+        // idlers and road wheels roll on the links with ordinary friction.
+        const ContactMaterial& m = w.role == WheelRole::kSprocket ? tooth_material : ws.wheel_track;
+        for (int i = 0; i < n; ++i) world_.addContact(contact_buffer_[i], w.body, e.body, m);
       }
     }
   }

@@ -69,6 +69,13 @@ int terrainClass() {
   return cls;
 }
 
+bool alignedWithAny(const Eigen::Vector3d& n, const Eigen::Vector3d axes[3]) {
+  for (int k = 0; k < 3; ++k) {
+    if (std::abs(n.dot(axes[k])) > 0.9999) return true;
+  }
+  return false;
+}
+
 }  // namespace
 
 OctreeTerrain::OctreeTerrain(std::shared_ptr<const octomap::OcTree> tree, dSpaceID space) : tree_(std::move(tree)) {
@@ -131,6 +138,14 @@ int OctreeTerrain::collide(dGeomID other, int max_contacts, dContactGeom* contac
   if (max_contacts <= 0) return 0;
   dReal aabb[6];
   dGeomGetAABB(other, aabb);
+  // Face normals of a box geom: a contact along one of them is the robot's flat face touching
+  // a voxel edge, whose true normal is the robot face's, not the voxel's.
+  const bool box_other = dGeomGetClass(other) == dBoxClass;
+  Eigen::Vector3d axes[3];
+  if (box_other) {
+    const dReal* r = dGeomGetRotation(other);
+    for (int k = 0; k < 3; ++k) axes[k] = Eigen::Vector3d(r[k], r[4 + k], r[8 + k]);
+  }
   buffer_.clear();
   const octomap::point3d lo(aabb[0], aabb[2], aabb[4]);
   const octomap::point3d hi(aabb[1], aabb[3], aabb[5]);
@@ -149,13 +164,17 @@ int OctreeTerrain::collide(dGeomID other, int max_contacts, dContactGeom* contac
       dContactGeom g = tmp[i];
       // ODE's normal points into the first geom (the leaf); its outward face normal is -normal.
       const Eigen::Vector3d face(-g.normal[0], -g.normal[1], -g.normal[2]);
+      const bool robot_face = normal_mode_ == NormalMode::kKeepRobotFaces && box_other && alignedWithAny(face, axes);
       if (surface.squaredNorm() > 0.0) {
         const double agree = surface.dot(face);
-        if (agree <= 0.05) continue;  // face inside the solid or against the surface: drop
-        g.normal[0] = -surface.x();
-        g.normal[1] = -surface.y();
-        g.normal[2] = -surface.z();
-        g.depth *= agree;
+        if (agree <= 0.05) continue;  // a face inside the solid or against the surface: drop
+        if (!robot_face) {
+          // A voxel face or edge: use the surface it samples (a ramp, not a staircase).
+          g.normal[0] = -surface.x();
+          g.normal[1] = -surface.y();
+          g.normal[2] = -surface.z();
+          g.depth *= agree;
+        }
       }
       g.g1 = geom_;
       g.g2 = other;

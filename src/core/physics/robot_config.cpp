@@ -82,6 +82,7 @@ void applyUrdf(const std::string& urdf_path, VehicleParams* vehicle) {
   vehicle->chassis_length = box->dim.x;
   vehicle->chassis_width = box->dim.y;
   vehicle->chassis_height = box->dim.z;
+  vehicle->chassis_z = base->collision->origin.position.z;
   if (base->inertial) vehicle->chassis_mass = base->inertial->mass;
 
   struct Found {
@@ -156,6 +157,10 @@ RobotConfig loadRobotConfig(const std::string& yaml_path, const std::string& urd
     t.get("track_body_mass", &p.track_body_mass);
     t.get("max_speed", &p.max_speed);
     t.get("max_torque", &p.max_torque);
+    t.get("max_backbend", &p.max_backbend);
+    t.get("tension", &p.tension);
+    t.get("tensioner_stiffness", &p.tensioner_stiffness);
+    t.get("tensioner_damping", &p.tensioner_damping);
     t.finish();
   }
   {

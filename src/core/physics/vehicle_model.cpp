@@ -84,7 +84,7 @@ void VehicleModel::buildChassisAndFrames(double frame_mass, bool merge_frames) {
   }
   chassis_ = addBody(Eigen::Isometry3d::Identity(), m);
   chassis_geom_ = addBox(chassis_, Eigen::Vector3d(p.chassis_length, p.chassis_width, p.chassis_height),
-                         Eigen::Vector3d::Zero());
+                         Eigen::Vector3d(0.0, 0.0, p.chassis_z));
   for (int side = 0; side < 2; ++side) {
     if (merge_frames) {
       frame_[side] = chassis_;

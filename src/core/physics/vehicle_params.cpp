@@ -58,6 +58,7 @@ void validateVehicleParams(const VehicleParams& p) {
   requirePositive(p.chassis_width, "chassis_width");
   requirePositive(p.chassis_height, "chassis_height");
   requirePositive(p.chassis_mass, "chassis_mass");
+  if (!std::isfinite(p.chassis_z)) fail("chassis_z must be finite");
   requirePositive(p.track_y, "track_y");
   const TrackParams& t = p.track;
   if (t.element_count < 4 || t.element_count > 1000) {
@@ -71,6 +72,12 @@ void validateVehicleParams(const VehicleParams& p) {
   requirePositive(t.track_body_mass, "track track_body_mass");
   requirePositive(t.max_speed, "track max_speed");
   requirePositive(t.max_torque, "track max_torque");
+  if (!std::isfinite(t.tension) || t.tension < 0.0) fail("track tension must be >= 0");
+  if (!std::isfinite(t.max_backbend) || t.max_backbend < 0.0 || t.max_backbend > 1.5) {
+    fail("track max_backbend must be in [0, 1.5] rad");
+  }
+  requirePositive(t.tensioner_stiffness, "track tensioner_stiffness");
+  if (!std::isfinite(t.tensioner_damping) || t.tensioner_damping < 0.0) fail("track tensioner_damping must be >= 0");
   if (!std::isfinite(t.element_length) || t.element_length < 0.0) {
     fail("track element_length must be >= 0 (0 = automatic)");
   }
