@@ -1,0 +1,54 @@
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "physics_test_utils.h"
+
+namespace tracked_planner::physics {
+namespace {
+
+// Ten simulated minutes of seeded random track commands on rubble.
+TEST(Stability, TenMinutesOfRandomControlsOnRubble) {
+  const unsigned seed = 4242;
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> speed(-1.0, 1.0);
+  std::uniform_real_distribution<double> duration(0.5, 3.0);
+  Simulation sim(test::world("rubble"), VehicleParams(), ModelType::kChain);
+  sim.placeRobot(2.5, 0.0, 0.0, 0.0);
+  double worst_planar = 0.0, worst_hinge = 0.0, worst_speed = 0.0;
+  double t = 0.0;
+  while (t < 600.0) {
+    sim.setTrackSpeeds(speed(rng), speed(rng));
+    const int steps = static_cast<int>(duration(rng) / sim.stepTime());
+    for (int i = 0; i < steps; ++i) {
+      sim.step();
+      t += sim.stepTime();
+      const Health h = sim.health();
+      ASSERT_FALSE(h.non_finite) << "seed " << seed << " t " << t;
+      ASSERT_FALSE(h.exploding) << "seed " << seed << " t " << t << " speed " << h.max_linear_speed;
+      ASSERT_LT(h.max_planar_error, 0.01) << "seed " << seed << " t " << t;
+      ASSERT_LT(h.max_hinge_error, 0.05) << "seed " << seed << " t " << t;
+      ASSERT_FALSE(sim.robotInsideTerrain()) << "seed " << seed << " t " << t;
+      worst_planar = std::max(worst_planar, h.max_planar_error);
+      worst_hinge = std::max(worst_hinge, h.max_hinge_error);
+      worst_speed = std::max(worst_speed, h.max_linear_speed);
+    }
+    // Keep the robot on the map: turn back towards the rubble field when it strays.
+    const Eigen::Vector3d p = sim.chassisPose().translation();
+    if (p.x() < 1.0 || p.x() > 5.5 || std::abs(p.y()) > 3.0) {
+      const double yaw = test::yawOf(sim.chassisPose());
+      const double want = std::atan2(-p.y(), 3.0 - p.x());
+      const double turn = test::wrapAngle(want - yaw);
+      sim.setTrackSpeeds(turn > 0 ? -0.4 : 0.4, turn > 0 ? 0.4 : -0.4);
+      sim.run(std::abs(turn) / 0.5);
+      sim.setTrackSpeeds(0.5, 0.5);
+      sim.run(2.0);
+      t += std::abs(turn) / 0.5 + 2.0;
+    }
+  }
+  std::printf("rubble 600 s: worst planar %.2e m, hinge %.2e m, body speed %.2f m/s\n", worst_planar,
+              worst_hinge, worst_speed);
+}
+
+}  // namespace
+}  // namespace tracked_planner::physics
