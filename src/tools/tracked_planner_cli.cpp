@@ -9,6 +9,7 @@ int main(int argc, char** argv) {
   CLI::App app{"tracked_planner_cli: offline map conversion, simulation, heuristics and planning"};
   app.require_subcommand(1);
   tracked_planner::cli::registerConvertCommand(app);
+  tracked_planner::cli::registerHeuristicCommand(app);
   tracked_planner::cli::registerSimulateCommand(app);
   try {
     app.parse(argc, argv);

@@ -48,6 +48,11 @@ class TraversabilityGraph {
   /// @brief Number of traversable vertices (those in the kd-tree).
   size_t numTraversable() const { return lookup_->size(); }
 
+  /// @brief Id of the traversable vertex nearest to p (3D) if within max_distance, else
+  /// VertexLookup::kNone. Exact: the 3 x 3 columns around p answer when they provably hold
+  /// the nearest vertex (queries near the surface, the planner's case), the kd-tree otherwise.
+  uint32_t nearestTraversable(const Eigen::Vector3d& p, double max_distance) const;
+
   /// @brief Vertex contact points (ROS markers, PNG).
   const std::vector<Eigen::Vector3f>& positions() const { return surface_.points; }
   /// @brief Vertex normals (zero where no plane could be fitted).
@@ -71,6 +76,16 @@ class TraversabilityGraph {
 
  private:
   TraversabilityGraph() = default;
+  void buildColumnCells();
+
+  // Compact per-column view of the traversable vertices for the lookup fast path: 8 bytes a
+  // column, so a 3 x 3 block costs three cache lines.
+  struct ColumnCell {
+    float z = 0.0F;
+    uint32_t vertex = VertexLookup::kNone;  // kMulti: several traversable floors
+  };
+  static constexpr uint32_t kMulti = VertexLookup::kNone - 1;
+
   TraversabilitySettings settings_;
   OccupancyColumns columns_;
   Surface surface_;
@@ -78,6 +93,7 @@ class TraversabilityGraph {
   TerrainAttributes attributes_;
   WeightedGraph graph_;
   std::unique_ptr<VertexLookup> lookup_;
+  std::vector<ColumnCell> cells_;
   StageTimings timings_;
 };
 
@@ -138,7 +154,6 @@ class Heuristic {
   size_t num_reachable_ = 0;
   double dijkstra_s_ = 0.0;
   std::vector<double> labels_;
-  std::vector<double> slot_labels_;  // labels by kd-tree slot: one indirection less per query
 };
 
 /// @brief Convenience: build the graph for `tree` and the heuristic for one goal.

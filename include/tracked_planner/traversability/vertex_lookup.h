@@ -18,7 +18,8 @@ class VertexLookup {
   /// @brief Value of nearest() when no point is within the threshold.
   static constexpr uint32_t kNone = 0xFFFFFFFFu;
 
-  /// @brief Indexes `points`; `ids[i]` is returned for points[i] (sizes must match).
+  /// @brief Indexes `points`; `ids[i]` is returned for points[i] (sizes must match). The points
+  /// are stored in Morton (Z-curve) order so a query touches few cache lines.
   VertexLookup(std::vector<Eigen::Vector3f> points, std::vector<uint32_t> ids);
   ~VertexLookup();
   VertexLookup(const VertexLookup&) = delete;
@@ -27,7 +28,7 @@ class VertexLookup {
   /// @brief Number of indexed points.
   size_t size() const { return points_.size(); }
 
-  /// @brief Position (index into the constructor's arrays) of the point nearest to p if it is
+  /// @brief Slot (index into points() and ids(), Morton order) of the point nearest to p if it is
   /// at most max_distance away (inclusive), else kNone. NaN queries give kNone.
   uint32_t nearestSlot(const Eigen::Vector3d& p, double max_distance) const;
 
@@ -37,13 +38,14 @@ class VertexLookup {
     return slot == kNone ? kNone : ids_[slot];
   }
 
-  /// @brief The indexed points.
+  /// @brief The indexed points, by slot.
   const std::vector<Eigen::Vector3f>& points() const { return points_; }
   /// @brief The ids, by slot.
   const std::vector<uint32_t>& ids() const { return ids_; }
 
  private:
   struct Index;
+  void sortByMortonCode();
   std::vector<Eigen::Vector3f> points_;
   std::vector<uint32_t> ids_;
   std::unique_ptr<Index> index_;

@@ -1,7 +1,8 @@
 #include "tracked_planner/traversability/heuristic.h"
 
 #include <chrono>
-#include <deque>
+#include <algorithm>
+#include <limits>
 
 #include "tracked_planner/common/status.h"
 
@@ -48,11 +49,64 @@ std::shared_ptr<const TraversabilityGraph> TraversabilityGraph::build(
     ids.push_back(i);
   }
   g->lookup_ = std::make_unique<VertexLookup>(std::move(points), std::move(ids));
+  g->buildColumnCells();
   g->timings_.kdtree = secondsSince(t);
 
   const StageTimings& s = g->timings_;
   g->timings_.total = s.surface + s.normals + s.classify + s.graph + s.kdtree;
   return g;
+}
+
+void TraversabilityGraph::buildColumnCells() {
+  cells_.assign(columns_.numColumns(), ColumnCell{});
+  for (size_t col = 0; col < cells_.size(); ++col) {
+    for (uint32_t v = surface_.column_begin[col]; v < surface_.column_begin[col + 1]; ++v) {
+      if (!attributes_.traversable(v)) continue;
+      ColumnCell& c = cells_[col];
+      c.vertex = c.vertex == VertexLookup::kNone ? v : kMulti;
+      c.z = surface_.points[v].z();
+    }
+  }
+}
+
+uint32_t TraversabilityGraph::nearestTraversable(const Eigen::Vector3d& p, double max_distance) const {
+  if (!p.allFinite() || !(max_distance >= 0.0)) return VertexLookup::kNone;
+  int cx = 0, cy = 0;
+  if (columns_.columnOf(p.x(), p.y(), &cx, &cy)) {
+    const double res = columns_.resolution();
+    const double ox = p.x() - columns_.x(cx);  // offset of p from its column centre
+    const double oy = p.y() - columns_.y(cy);
+    double best = std::numeric_limits<double>::infinity();
+    uint32_t best_v = VertexLookup::kNone;
+    for (int dx = -1; dx <= 1; ++dx) {
+      if (cx + dx < 0 || cx + dx >= columns_.sizeX()) continue;
+      for (int dy = -1; dy <= 1; ++dy) {
+        if (cy + dy < 0 || cy + dy >= columns_.sizeY()) continue;
+        const size_t col = columns_.index(cx + dx, cy + dy);
+        const ColumnCell& cell = cells_[col];
+        if (cell.vertex == VertexLookup::kNone) continue;
+        const double hx = dx * res - ox, hy = dy * res - oy;
+        if (cell.vertex != kMulti) {
+          const double dz = cell.z - p.z();
+          const double d2 = hx * hx + hy * hy + dz * dz;
+          if (d2 < best) best = d2, best_v = cell.vertex;
+          continue;
+        }
+        for (uint32_t v = surface_.column_begin[col]; v < surface_.column_begin[col + 1]; ++v) {
+          if (!attributes_.traversable(v)) continue;
+          const double dz = surface_.points[v].z() - p.z();
+          const double d2 = hx * hx + hy * hy + dz * dz;
+          if (d2 < best) best = d2, best_v = v;
+        }
+      }
+    }
+    // Any vertex outside the block is farther than `border` horizontally.
+    const double border = std::min(1.5 * res - std::abs(ox), 1.5 * res - std::abs(oy));
+    const double limit = std::min(border, max_distance);
+    if (best <= limit * limit) return best_v;
+    if (border >= max_distance) return VertexLookup::kNone;  // nothing closer anywhere
+  }
+  return lookup_->nearest(p, max_distance);
 }
 
 Heuristic::Heuristic(std::shared_ptr<const TraversabilityGraph> graph, const Eigen::Vector3d& goal,
@@ -88,22 +142,15 @@ Heuristic::Heuristic(std::shared_ptr<const TraversabilityGraph> graph, const Eig
 
   num_reachable_ = 0;
   for (double l : labels_) num_reachable_ += std::isfinite(l) ? 1 : 0;
-  const auto& ids = g.lookup().ids();
-  slot_labels_.resize(ids.size());
-  for (size_t i = 0; i < ids.size(); ++i) slot_labels_[i] = labels_[ids[i]];
 }
 
 double Heuristic::h(const Eigen::Vector3d& p) const {
-  const uint32_t slot = graph_->lookup().nearestSlot(p, max_distance_);
-  return slot == VertexLookup::kNone ? kUnknown : slot_labels_[slot];
+  const uint32_t v = graph_->nearestTraversable(p, max_distance_);
+  return v == VertexLookup::kNone ? kUnknown : labels_[v];
 }
 
 void Heuristic::h(const Eigen::Vector3d* points, size_t count, double* out) const {
-  const VertexLookup& lookup = graph_->lookup();
-  for (size_t i = 0; i < count; ++i) {
-    const uint32_t slot = lookup.nearestSlot(points[i], max_distance_);
-    out[i] = slot == VertexLookup::kNone ? kUnknown : slot_labels_[slot];
-  }
+  for (size_t i = 0; i < count; ++i) out[i] = h(points[i]);
 }
 
 std::vector<double> Heuristic::h(const std::vector<Eigen::Vector3d>& points) const {

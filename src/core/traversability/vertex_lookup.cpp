@@ -1,5 +1,6 @@
 #include "tracked_planner/traversability/vertex_lookup.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -51,7 +52,7 @@ struct VertexLookup::Index {
   PointsAdaptor adaptor;
   Tree tree;
   explicit Index(const std::vector<Eigen::Vector3f>* points)
-      : adaptor{points}, tree(3, adaptor, nanoflann::KDTreeSingleIndexAdaptorParams(10)) {}
+      : adaptor{points}, tree(3, adaptor, nanoflann::KDTreeSingleIndexAdaptorParams(16)) {}
 };
 
 VertexLookup::VertexLookup(std::vector<Eigen::Vector3f> points, std::vector<uint32_t> ids)
@@ -60,10 +61,47 @@ VertexLookup::VertexLookup(std::vector<Eigen::Vector3f> points, std::vector<uint
     throw Error(Status::kInvalidInput, "vertex lookup: points and ids differ in size");
   }
   if (points_.size() >= kNone) throw Error(Status::kInvalidInput, "vertex lookup: too many points");
+  sortByMortonCode();
   index_ = std::make_unique<Index>(&points_);  // builds the tree
 }
 
 VertexLookup::~VertexLookup() = default;
+
+void VertexLookup::sortByMortonCode() {
+  if (points_.size() < 2) return;
+  Eigen::Vector3f lo = points_[0], hi = points_[0];
+  for (const auto& p : points_) {
+    lo = lo.cwiseMin(p);
+    hi = hi.cwiseMax(p);
+  }
+  const Eigen::Vector3f scale =
+      (hi - lo).cwiseMax(Eigen::Vector3f::Constant(1e-6F)).cwiseInverse() * 2097151.0F;
+  auto spread = [](uint64_t v) {  // 21 bits -> every third bit
+    v &= 0x1FFFFF;
+    v = (v | v << 32) & 0x1F00000000FFFFULL;
+    v = (v | v << 16) & 0x1F0000FF0000FFULL;
+    v = (v | v << 8) & 0x100F00F00F00F00FULL;
+    v = (v | v << 4) & 0x10C30C30C30C30C3ULL;
+    v = (v | v << 2) & 0x1249249249249249ULL;
+    return v;
+  };
+  std::vector<std::pair<uint64_t, uint32_t>> order(points_.size());
+  for (size_t i = 0; i < points_.size(); ++i) {
+    const Eigen::Vector3f q = (points_[i] - lo).cwiseProduct(scale);
+    order[i] = {spread(static_cast<uint64_t>(q.x())) | spread(static_cast<uint64_t>(q.y())) << 1 |
+                    spread(static_cast<uint64_t>(q.z())) << 2,
+                static_cast<uint32_t>(i)};
+  }
+  std::sort(order.begin(), order.end());
+  std::vector<Eigen::Vector3f> points(points_.size());
+  std::vector<uint32_t> ids(ids_.size());
+  for (size_t i = 0; i < order.size(); ++i) {
+    points[i] = points_[order[i].second];
+    ids[i] = ids_[order[i].second];
+  }
+  points_.swap(points);
+  ids_.swap(ids);
+}
 
 uint32_t VertexLookup::nearestSlot(const Eigen::Vector3d& p, double max_distance) const {
   if (points_.empty() || !p.allFinite() || !(max_distance >= 0.0)) return kNone;

@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <fstream>
+#include <random>
 #include <string>
 #include <vector>
 
@@ -81,7 +82,7 @@ TEST(HeuristicWorlds, WallWithGapGivesTheDetour) {
   TraversabilitySettings s;
   s.proximity_weight = 0.0;  // pure geometry: the robot may brush the inflated wall
   const Heuristic h = buildHeuristic(tree, {3.0, 0.0, 0.0}, 0.0, s);
-  const Eigen::Vector3d behind(-3.0, 0.0, 0.0);
+  const Eigen::Vector3d behind(-3.05, 0.05, 0.0);  // a vertex: no lookup tie
   const double value = h.h(behind);
   ASSERT_TRUE(std::isfinite(value));
 
@@ -177,6 +178,27 @@ TEST(HeuristicWorlds, LookupFartherThanThresholdIsUnknown) {
   EXPECT_EQ(values[0], h.h(batch[0]));
   EXPECT_TRUE(Heuristic::isUnknown(values[1]));
   EXPECT_EQ(values[2], h.h(batch[2]));
+}
+
+TEST(HeuristicWorlds, GridFastPathEqualsKdTree) {
+  const auto world = terrain::makeBuiltinWorld("rubble", 0.05);
+  const auto g = TraversabilityGraph::build(*world.tree);
+  const uint32_t seed = 777;
+  SCOPED_TRACE("seed " + std::to_string(seed));
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> ux(-3.5, 10.5), uy(-4.5, 4.5), uz(-0.3, 0.6);
+  for (int i = 0; i < 3000; ++i) {
+    const Eigen::Vector3d p(ux(rng), uy(rng), uz(rng));
+    for (double t : {0.05, 0.2, 0.5}) {
+      const uint32_t a = g->nearestTraversable(p, t);
+      const uint32_t b = g->lookup().nearest(p, t);
+      ASSERT_EQ(a == VertexLookup::kNone, b == VertexLookup::kNone) << p.transpose() << " t " << t;
+      if (a != VertexLookup::kNone) {
+        EXPECT_NEAR((g->positions()[a].cast<double>() - p).norm(),
+                    (g->positions()[b].cast<double>() - p).norm(), 1e-5);
+      }
+    }
+  }
 }
 
 TEST(HeuristicWorlds, BadInputGivesTypedErrors) {
