@@ -67,7 +67,7 @@ class OctreeTerrain {
   int max_contacts_ = 6;
   NormalMode normal_mode_ = NormalMode::kKeepRobotFaces;
   Stats stats_;
-  std::unordered_map<std::uint64_t, Eigen::Vector3f> normal_cache_;
+  std::unordered_map<std::uint64_t, Eigen::Vector3d> normal_cache_;  // exact: results must not depend on it
   std::vector<dContactGeom> buffer_;
 };
 

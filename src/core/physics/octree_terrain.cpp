@@ -115,7 +115,7 @@ Eigen::Vector3d OctreeTerrain::surfaceNormal(const Eigen::Vector3d& centre, doub
   const std::uint64_t id = static_cast<std::uint64_t>(key[0]) | (static_cast<std::uint64_t>(key[1]) << 16) |
                            (static_cast<std::uint64_t>(key[2]) << 32) | (static_cast<std::uint64_t>(depth) << 48);
   auto it = normal_cache_.find(id);
-  if (it != normal_cache_.end()) return it->second.cast<double>();
+  if (it != normal_cache_.end()) return it->second;
   // Occupancy gradient over the 26-neighbourhood: points from solid to empty.
   Eigen::Vector3d n = Eigen::Vector3d::Zero();
   for (int dx = -1; dx <= 1; ++dx) {
@@ -129,7 +129,7 @@ Eigen::Vector3d OctreeTerrain::surfaceNormal(const Eigen::Vector3d& centre, doub
   }
   const double len = n.norm();
   n = len > 1e-6 ? Eigen::Vector3d(n / len) : Eigen::Vector3d::Zero();
-  normal_cache_.emplace(id, n.cast<float>());
+  normal_cache_.emplace(id, n);
   return n;
 }
 

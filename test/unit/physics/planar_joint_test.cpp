@@ -32,7 +32,7 @@ void advance(const BodyState& s, double h, Eigen::Vector3d* p, Eigen::Matrix3d* 
   *p = s.p + h * s.v;
   const double angle = s.w.norm() * h;
   const Eigen::Matrix3d spin =
-      angle > 0.0 ? Eigen::AngleAxisd(angle, s.w.normalized()).toRotationMatrix() : Eigen::Matrix3d::Identity();
+      angle != 0.0 ? Eigen::AngleAxisd(angle, s.w.normalized()).toRotationMatrix() : Eigen::Matrix3d::Identity();
   *r = spin * s.q.toRotationMatrix();
 }
 

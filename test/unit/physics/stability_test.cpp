@@ -14,7 +14,7 @@ TEST(Stability, TenMinutesOfRandomControlsOnRubble) {
   std::uniform_real_distribution<double> speed(-1.0, 1.0);
   std::uniform_real_distribution<double> duration(0.5, 3.0);
   Simulation sim(test::world("rubble"), VehicleParams(), ModelType::kChain);
-  sim.placeRobot(2.5, 0.0, 0.0, 0.0);
+  sim.placeRobot(0.5, 0.0, 0.0, 0.0);
   double worst_planar = 0.0, worst_hinge = 0.0, worst_speed = 0.0;
   double t = 0.0;
   while (t < 600.0) {
