@@ -28,7 +28,7 @@ APT_PACKAGES := \
   libnanoflann-dev libboost-graph-dev python3-matplotlib python3-numpy clang-format
 VIEWER_PACKAGES := rviz xvfb imagemagick
 
-.PHONY: all deps deps-viewer ws build target test demo format format-check clean bench-physics
+.PHONY: all deps deps-viewer ws build target test demo format format-check clean bench-heuristic bench-physics
 
 all: build
 
@@ -83,6 +83,11 @@ demo: build
 	  print('demo: builtin:rescue -> demo_out/map.bt: %d occupied leaves at %.2f m, ' \
 	  'x %.1f..%.1f y %.1f..%.1f z %.1f..%.1f m, %.1f MiB' % (m['occupied_leaves'], \
 	  m['resolution'], lo[0], hi[0], lo[1], hi[1], lo[2], hi[2], m['memory_bytes'] / 2**20))"
+
+# Terrain heuristic benchmark, pinned to one core (figures in bench/RESULTS.md).
+bench-heuristic: deps ws
+	cd $(WS) && catkin_make $(CMAKE_ARGS) -j$(JOBS) bench_heuristic
+	taskset -c 0 $(WS)/devel/lib/tracked_planner/bench_heuristic $(BENCH_ARGS)
 
 # Physics benchmark (both track models, flat and rubble, 20/40/80 elements), one core.
 bench-physics: deps ws

@@ -4,8 +4,11 @@
 
 #include <cmath>
 #include <fstream>
+#include <functional>
+#include <limits>
 #include <random>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "test_worlds.h"
@@ -197,6 +200,30 @@ TEST(HeuristicWorlds, GridFastPathEqualsKdTree) {
         EXPECT_NEAR((g->positions()[a].cast<double>() - p).norm(),
                     (g->positions()[b].cast<double>() - p).norm(), 1e-5);
       }
+    }
+  }
+}
+
+TEST(HeuristicWorlds, ConcurrentQueriesMatchSerialOnes) {
+  const auto world = terrain::makeBuiltinWorld("rescue", 0.1);
+  const Heuristic h = buildHeuristic(*world.tree, world.goal, 0.3);
+  std::mt19937 rng(99);
+  std::uniform_real_distribution<double> ux(-3.0, 10.0), uy(-4.0, 4.0), uz(-0.2, 1.0);
+  std::vector<Eigen::Vector3d> points(20000);
+  for (auto& p : points) p = {ux(rng), uy(rng), uz(rng)};
+  const std::vector<double> serial = h.h(points);
+  std::vector<std::vector<double>> results(4, std::vector<double>(points.size()));
+  std::vector<std::thread> threads;
+  for (size_t t = 0; t < results.size(); ++t) {
+    threads.emplace_back([&, t] {
+      for (size_t i = 0; i < points.size(); ++i) results[t][i] = h.h(points[(i + 977 * t) % points.size()]);
+    });
+  }
+  for (auto& t : threads) t.join();
+  for (size_t t = 0; t < results.size(); ++t) {
+    for (size_t i = 0; i < points.size(); i += 7) {
+      const double a = results[t][i], b = serial[(i + 977 * t) % points.size()];
+      ASSERT_TRUE((std::isnan(a) && std::isnan(b)) || a == b) << "thread " << t << " query " << i;
     }
   }
 }
