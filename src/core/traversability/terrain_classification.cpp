@@ -8,6 +8,45 @@
 
 namespace tracked_planner::traversability {
 
+namespace {
+
+// Sliding-window maximum over one line of `n` values with stride `step` (monotonic deque).
+void maxFilterLine(const float* in, float* out, int n, size_t step, int half) {
+  std::vector<int> dq(static_cast<size_t>(n));
+  int head = 0, tail = 0;
+  for (int i = 0, next = 0; i < n; ++i) {
+    for (; next < n && next <= i + half; ++next) {
+      while (tail > head && in[dq[tail - 1] * step] <= in[next * step]) --tail;
+      dq[tail++] = next;
+    }
+    while (dq[head] < i - half) ++head;
+    out[i * step] = in[dq[head] * step];
+  }
+}
+
+// Highest occupied voxel top within +-half columns (a square), per column: if even that is
+// below the body band, the body check of a point can be skipped.
+std::vector<float> maxTopsAround(const OccupancyColumns& columns, int half) {
+  const int nx = columns.sizeX(), ny = columns.sizeY();
+  std::vector<float> top(columns.numColumns(), -std::numeric_limits<float>::infinity());
+  for (size_t c = 0; c < top.size(); ++c) {
+    if (columns.runsBegin(c) != columns.runsEnd(c)) {
+      top[c] = static_cast<float>(columns.zTop((columns.runsEnd(c) - 1)->hi));
+    }
+  }
+  std::vector<float> tmp(top.size());
+  for (int x = 0; x < nx; ++x) {
+    maxFilterLine(&top[columns.index(x, 0)], &tmp[columns.index(x, 0)], ny, 1, half);
+  }
+  for (int y = 0; y < ny; ++y) {
+    maxFilterLine(&tmp[columns.index(0, y)], &top[columns.index(0, y)], nx,
+                  static_cast<size_t>(ny), half);
+  }
+  return top;
+}
+
+}  // namespace
+
 const char* toString(TerrainClass c) {
   switch (c) {
     case TerrainClass::kFlat:
@@ -38,7 +77,15 @@ TerrainAttributes classifyTerrain(const Surface& surface, const SurfaceNormals& 
   // Nearest first: the first collision found is the obstacle distance.
   std::stable_sort(body_offsets.begin(), body_offsets.end(),
                    [](const ColumnOffset& a, const ColumnOffset& b) { return a.distance < b.distance; });
-  const auto support_offsets = columnOffsetsWithin(r_hard, res);
+  // Support is sampled on a lattice of about 0.1 m: plenty for a fraction, 4x cheaper at 5 cm.
+  const int stride = std::max(1, static_cast<int>(std::floor(0.1 / res + 1e-9)));
+  std::vector<ColumnOffset> support_offsets;
+  for (const auto& o : columnOffsetsWithin(r_hard, res)) {
+    if (o.dx % stride == 0 && o.dy % stride == 0) support_offsets.push_back(o);
+  }
+  const int reach = static_cast<int>(std::floor(r_soft / res + 1e-9));
+  const std::vector<float> max_top = maxTopsAround(columns, reach);
+  const std::vector<ColumnOffset> no_offsets;
   const auto adjacent = columnOffsetsWithin(res * std::sqrt(2.0), res);
   const double step_edge = std::max(settings.step_edge_height, 1.5 * res);
   const double quantisation = res / std::sqrt(12.0);
@@ -68,7 +115,10 @@ TerrainAttributes classifyTerrain(const Surface& surface, const SurfaceNormals& 
     // (vegetation, noise) below that count do not block.
     double obstacle = kInf;
     int found = 0;
-    for (const auto& o : body_offsets) {
+    // The plane is at least z - |g| r_soft over the disc: nothing above that plus max_step?
+    const double lowest_band = z - std::hypot(gx, gy) * r_soft + settings.max_step + kEps;
+    const bool clear = max_top[surface.column[i]] <= lowest_band;
+    for (const auto& o : clear ? no_offsets : body_offsets) {
       if (!columns.contains(cx + o.dx, cy + o.dy)) continue;
       const size_t col = columns.index(cx + o.dx, cy + o.dy);
       const double plane = z + (gx * o.dx + gy * o.dy) * res;

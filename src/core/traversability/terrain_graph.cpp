@@ -57,64 +57,66 @@ WeightedGraph buildTerrainGraph(const Surface& surface, const TerrainAttributes&
                                 const OccupancyColumns& columns,
                                 const TraversabilitySettings& settings) {
   const double res = columns.resolution();
-  // Half of the primitive directions: each undirected edge is found once, from its lower end.
-  std::vector<ColumnOffset> directions;
-  for (const auto& o : primitiveOffsetsWithin(settings.edge_radius_voxels, res)) {
-    if (o.dx > 0 || (o.dx == 0 && o.dy > 0)) directions.push_back(o);
-  }
+  const auto directions = primitiveOffsetsWithin(settings.edge_radius_voxels, res);
   const int ny = columns.sizeY();
   const size_t n = surface.size();
   const float max_dz = static_cast<float>(settings.max_step + 1e-4);
 
-  std::vector<WeightedEdge> edges;
-  edges.reserve(n * directions.size());
+  // Does column `col` hold surface on the level of height z?
+  auto levelVertex = [&](size_t col, float z) {
+    for (uint32_t v = surface.column_begin[col]; v < surface.column_begin[col + 1]; ++v) {
+      if (std::abs(surface.points[v].z() - z) <= max_dz) return v;
+    }
+    return VertexNone;
+  };
+  // Does column `col` have an occupied voxel in the body band above height z?
+  auto blocks = [&](size_t col, double z) {
+    return columns.countInBand(col, z + settings.max_step + 1e-4, z + settings.min_clearance - 1e-4,
+                               1) > 0;
+  };
+
+  // Arcs come out sorted by source (u ascending), as the CSR graph wants. The rule below is
+  // symmetric in u and v, so v's march finds u exactly when u's finds v: the graph stays
+  // undirected without a sort.
+  std::vector<std::pair<uint32_t, uint32_t>> arcs;
+  std::vector<double> weights;
+  arcs.reserve(n * directions.size());
+  weights.reserve(n * directions.size());
   for (size_t u = 0; u < n; ++u) {
     if (!attributes.traversable(u)) continue;
     const int cx = static_cast<int>(surface.column[u] / ny);
     const int cy = static_cast<int>(surface.column[u] % ny);
-    const Eigen::Vector3f& pu = surface.points[u];
+    const float zu = surface.points[u].z();
     const double cu = attributes.cost[u];
-    // Body band above u: an occupied voxel there in a hole column blocks a bridge.
-    const double band_lo = pu.z() + settings.max_step + 1e-4;
-    const double band_hi = pu.z() + settings.min_clearance - 1e-4;
     for (const auto& o : directions) {
-      // March along the direction to the first column with surface on u's level; columns
-      // without it (scan holes) are bridged up to max_gap.
+      // March to the first column with surface on u's level; columns without it (scan holes)
+      // are bridged up to max_gap unless an occupied voxel stands in the body band.
       const int steps = std::max(1, static_cast<int>(std::floor(settings.max_gap / o.distance + 1e-9)));
-      for (int k = 1; k <= steps; ++k) {
+      int k = 1;
+      uint32_t v = VertexNone;
+      for (; k <= steps; ++k) {
         const int x = cx + k * o.dx, y = cy + k * o.dy;
         if (!columns.contains(x, y)) break;
         const size_t col = columns.index(x, y);
-        uint32_t found = VertexNone;
-        for (uint32_t v = surface.column_begin[col]; v < surface.column_begin[col + 1]; ++v) {
-          if (std::abs(surface.points[v].z() - pu.z()) <= max_dz) {
-            found = v;
-            break;
-          }
-        }
-        if (found != VertexNone) {
-          if (attributes.traversable(found)) {
-            const double dz = surface.points[found].z() - pu.z();
-            const double dxy = k * o.distance;
-            const double length = std::sqrt(dxy * dxy + dz * dz);
-            const double unknown = k > 1 ? 1.0 + settings.gap_weight : 1.0;
-            edges.push_back({static_cast<uint32_t>(u), found,
-                             length * 0.5 * (cu + attributes.cost[found]) * unknown});
-          }
-          break;  // never jump over a point, traversable or not
-        }
-        bool blocked = false;
-        for (const OccupiedRun* r = columns.runsBegin(col); r != columns.runsEnd(col); ++r) {
-          if (columns.zTop(r->hi) > band_lo && columns.zBottom(r->lo) < band_hi) {
-            blocked = true;
-            break;
-          }
-        }
-        if (blocked) break;
+        v = levelVertex(col, zu);
+        if (v != VertexNone || blocks(col, zu)) break;
       }
+      if (v == VertexNone || !attributes.traversable(v)) continue;  // never jump over a point
+      const float zv = surface.points[v].z();
+      bool bridged_ok = true;
+      for (int j = 1; j < k && bridged_ok; ++j) {  // the hole seen from v's level, too
+        const size_t col = columns.index(cx + j * o.dx, cy + j * o.dy);
+        bridged_ok = levelVertex(col, zv) == VertexNone && !blocks(col, zv);
+      }
+      if (!bridged_ok) continue;
+      const double dz = double(zv) - double(zu);
+      const double dxy = k * o.distance;
+      const double hole = k > 1 ? 1.0 + settings.gap_weight : 1.0;
+      arcs.emplace_back(static_cast<uint32_t>(u), v);
+      weights.push_back(std::sqrt(dxy * dxy + dz * dz) * 0.5 * (cu + attributes.cost[v]) * hole);
     }
   }
-  return WeightedGraph::fromEdges(n, edges);
+  return WeightedGraph::fromSortedArcs(n, arcs, std::move(weights));
 }
 
 }  // namespace tracked_planner::traversability
