@@ -16,7 +16,7 @@ traversability:
   preferred_clearance: 0.8   # clearance cost vanishes above this
 
   # Normals (PCL plane fit) and classification.
-  normal_radius: 0.3
+  normal_radius: 0.4         # about the footprint's circumscribed radius (0.39 m)
   min_normal_neighbours: 4
   flat_slope_deg: 10.0
   step_edge_height: 0.08     # raised to 1.5 voxels on coarse maps

@@ -42,9 +42,10 @@ struct TraversabilitySettings {
   double preferred_clearance = 0.8;
 
   // --- Normals and classification ---
-  /// @brief Radius of the PCL normal/roughness neighbourhood; about half the footprint so a
-  /// climbable step tilts normals less than max_slope.
-  double normal_radius = 0.3;
+  /// @brief Radius (3D) of the PCL normal/roughness neighbourhood: about the footprint's
+  /// circumscribed radius, since the terrain under the whole footprint sets the robot's
+  /// attitude; it also averages stair treads and keeps a climbable step's tilt below max_slope.
+  double normal_radius = 0.4;
   /// @brief Fewer neighbours than this gives no reliable plane: the point is an obstacle.
   int min_normal_neighbours = 4;
   /// @brief Normals tilted less than this are "flat".

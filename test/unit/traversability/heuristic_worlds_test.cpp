@@ -150,6 +150,20 @@ TEST(HeuristicWorlds, UpperLevelIsReachedThroughTheRamp) {
   EXPECT_GE(above, (7.0 - top_x) + ramp_length + (7.0 - (top_x + 0.05)) - 0.2);
 }
 
+TEST(HeuristicWorlds, EveryBuiltinWorldLeadsFromItsStartToItsGoal) {
+  for (const std::string& name : terrain::builtinWorldNames()) {
+    for (double res : {0.1, 0.05}) {
+      SCOPED_TRACE(name + " at " + std::to_string(res));
+      const auto world = terrain::makeBuiltinWorld(name, res);
+      const Heuristic h = buildHeuristic(*world.tree, world.goal, 0.3);
+      const Eigen::Vector3d start = world.start.head<3>();
+      const double v = h.h(start);
+      ASSERT_TRUE(std::isfinite(v)) << "h(start) = " << v;
+      EXPECT_GE(v, (h.goal() - start).norm() - 0.3 - res);  // never below the straight line
+    }
+  }
+}
+
 TEST(HeuristicWorlds, UnconnectedLevelIsUnreachable) {
   const double res = 0.1;
   octomap::OcTree tree(res);
