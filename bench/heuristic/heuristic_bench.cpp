@@ -65,9 +65,9 @@ World* world(const std::string& name) {
   w->graph = tv::TraversabilityGraph::build(*w->tree);
   w->heuristic = std::make_unique<tv::Heuristic>(w->graph, w->goal, 0.3);
 
-  // Queries, seeded. "contact": ground-contact points as the planner sends them (a traversable vertex
-  // moved up to 0.3 m horizontally and 0.05 m vertically). "mixed": 80 % such a vertex moved up to
-  // 0.3 m in every axis, 20 % anywhere in the map's box.
+  // Queries, seeded. "contact": ground-contact points as the planner sends them (a traversable
+  // vertex moved up to 0.3 m horizontally and 0.05 m vertically). "mixed": 80 % such a vertex moved
+  // up to 0.3 m in every axis, 20 % anywhere in the map's box.
   std::mt19937 rng(12345);
   const auto& pos = w->graph->lookup().points();  // traversable vertices
   std::uniform_int_distribution<size_t> pick(0, pos.size() - 1);
@@ -85,7 +85,8 @@ World* world(const std::string& name) {
       w->mixed.push_back(v + Eigen::Vector3d(noise(rng), noise(rng), noise(rng)));
     } else {
       Eigen::Vector3d p;
-      for (int k = 0; k < 3; ++k) p[k] = std::uniform_real_distribution<double>(min[k], max[k])(rng);
+      for (int k = 0; k < 3; ++k)
+        p[k] = std::uniform_real_distribution<double>(min[k], max[k])(rng);
       w->mixed.push_back(p);
     }
   }
@@ -206,7 +207,8 @@ void BM_BatchQuery(benchmark::State& state, const std::string& name, const std::
 
 pcl::PointCloud<pcl::PointXYZ>::Ptr surfaceCloud(const World& w) {
   auto cloud = std::make_shared<pcl::PointCloud<pcl::PointXYZ>>();
-  for (const auto& p : w.graph->positions()) cloud->push_back({p.x(), p.y(), p.z()});
+  for (const auto& p : w.graph->positions())
+    cloud->push_back({p.x(), p.y(), p.z()});
   return cloud;
 }
 
@@ -233,7 +235,8 @@ void BM_QueryPclKdTree(benchmark::State& state, const std::string& name) {
   World* w = worldOrSkip(state, name);
   if (w == nullptr) return;
   auto cloud = std::make_shared<pcl::PointCloud<pcl::PointXYZ>>();
-  for (const auto& p : w->graph->lookup().points()) cloud->push_back({p.x(), p.y(), p.z()});
+  for (const auto& p : w->graph->lookup().points())
+    cloud->push_back({p.x(), p.y(), p.z()});
   pcl::KdTreeFLANN<pcl::PointXYZ> tree;
   tree.setInputCloud(cloud);
   const float max_d2 = static_cast<float>(std::pow(w->graph->settings().lookup_max_distance, 2));
@@ -253,22 +256,35 @@ void BM_QueryPclKdTree(benchmark::State& state, const std::string& name) {
 
 }  // namespace
 
-BENCHMARK_CAPTURE(BM_Pipeline, realscan, std::string("realscan"))->Unit(benchmark::kMillisecond)->Iterations(5);
-BENCHMARK_CAPTURE(BM_Pipeline, flat40, std::string("flat40"))->Unit(benchmark::kMillisecond)->Iterations(2);
-BENCHMARK_CAPTURE(BM_Pipeline, rescue, std::string("rescue"))->Unit(benchmark::kMillisecond)->Iterations(5);
+BENCHMARK_CAPTURE(BM_Pipeline, realscan, std::string("realscan"))
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(5);
+BENCHMARK_CAPTURE(BM_Pipeline, flat40, std::string("flat40"))
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(2);
+BENCHMARK_CAPTURE(BM_Pipeline, rescue, std::string("rescue"))
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(5);
 BENCHMARK_CAPTURE(BM_Dijkstra, realscan, std::string("realscan"))->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_Dijkstra, flat40, std::string("flat40"))->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_Query, realscan_contact, std::string("realscan"), std::string("contact"));
 BENCHMARK_CAPTURE(BM_Query, realscan_mixed, std::string("realscan"), std::string("mixed"));
 BENCHMARK_CAPTURE(BM_Query, flat40_contact, std::string("flat40"), std::string("contact"));
 BENCHMARK_CAPTURE(BM_Query, flat40_mixed, std::string("flat40"), std::string("mixed"));
-BENCHMARK_CAPTURE(BM_QueryKdTreeOnly, realscan_contact, std::string("realscan"), std::string("contact"));
-BENCHMARK_CAPTURE(BM_QueryKdTreeOnly, realscan_mixed, std::string("realscan"), std::string("mixed"));
-BENCHMARK_CAPTURE(BM_QueryKdTreeOnly, flat40_contact, std::string("flat40"), std::string("contact"));
+BENCHMARK_CAPTURE(BM_QueryKdTreeOnly, realscan_contact, std::string("realscan"),
+                  std::string("contact"));
+BENCHMARK_CAPTURE(BM_QueryKdTreeOnly, realscan_mixed, std::string("realscan"),
+                  std::string("mixed"));
+BENCHMARK_CAPTURE(BM_QueryKdTreeOnly, flat40_contact, std::string("flat40"),
+                  std::string("contact"));
 BENCHMARK_CAPTURE(BM_QueryKdTreeOnly, flat40_mixed, std::string("flat40"), std::string("mixed"));
-BENCHMARK_CAPTURE(BM_BatchQuery, realscan_contact, std::string("realscan"), std::string("contact"))->Unit(benchmark::kMicrosecond);
-BENCHMARK_CAPTURE(BM_BatchQuery, flat40_contact, std::string("flat40"), std::string("contact"))->Unit(benchmark::kMicrosecond);
-BENCHMARK_CAPTURE(BM_NormalsPclKdTree, realscan, std::string("realscan"))->Unit(benchmark::kMillisecond)->Iterations(3);
+BENCHMARK_CAPTURE(BM_BatchQuery, realscan_contact, std::string("realscan"), std::string("contact"))
+    ->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_BatchQuery, flat40_contact, std::string("flat40"), std::string("contact"))
+    ->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_NormalsPclKdTree, realscan, std::string("realscan"))
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(3);
 BENCHMARK_CAPTURE(BM_QueryPclKdTree, realscan, std::string("realscan"));
 
 BENCHMARK_MAIN();

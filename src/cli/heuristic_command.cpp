@@ -65,7 +65,8 @@ std::string describeH(double h) {
 
 std::string quote(const std::string& text) {
   std::string q = "'";
-  for (char c : text) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  for (char c : text)
+    q += c == '\'' ? std::string("'\\''") : std::string(1, c);
   return q + "'";
 }
 
@@ -121,17 +122,16 @@ void writePng(const Heuristic& h, const HeuristicArgs& args, const Eigen::Vector
   };
   const std::string script = plotScript();
   std::string cmd = "/usr/bin/python3 " + quote(script) + " --data " + quote(data) + " --out " +
-                    quote(args.png) + " --resolution " +
-                    std::to_string(g.columns().resolution()) + " --goal " + quote(csv(h.goal())) +
-                    " --title " + quote(args.map);
+                    quote(args.png) + " --resolution " + std::to_string(g.columns().resolution()) +
+                    " --goal " + quote(csv(h.goal())) + " --title " + quote(args.map);
   if (start != nullptr) cmd += " --start " + quote(csv(*start));
   if (multilevel) cmd += " --multilevel";
   cmd += " 1>&2";  // stdout carries the JSON
   const int rc = std::system(cmd.c_str());
   std::remove(data.c_str());
   if (rc != 0) {
-    throw Error(Status::kError, "PNG plotter " + script + " failed (exit status " +
-                                    std::to_string(rc) + ")");
+    throw Error(Status::kError,
+                "PNG plotter " + script + " failed (exit status " + std::to_string(rc) + ")");
   }
 }
 
@@ -177,7 +177,8 @@ void runHeuristic(const HeuristicArgs& args) {
   const auto& g = h.graph();
 
   std::unique_ptr<Eigen::Vector3d> start;
-  if (!args.start.empty()) start = std::make_unique<Eigen::Vector3d>(parsePoint(args.start, "--start"));
+  if (!args.start.empty())
+    start = std::make_unique<Eigen::Vector3d>(parsePoint(args.start, "--start"));
   std::vector<Eigen::Vector3d> samples;
   if (!args.samples.empty()) {
     std::stringstream ss(args.samples);
@@ -186,7 +187,8 @@ void runHeuristic(const HeuristicArgs& args) {
       if (!item.empty()) samples.push_back(parsePoint(item, "--samples"));
     }
   } else if (start) {
-    for (double f : {0.25, 0.5, 0.75}) samples.push_back(*start + f * (h.goal() - *start));
+    for (double f : {0.25, 0.5, 0.75})
+      samples.push_back(*start + f * (h.goal() - *start));
   }
   const std::vector<double> sample_h = h.h(samples);
   const double h_start = start ? h.h(*start) : Heuristic::kUnknown;
@@ -195,7 +197,8 @@ void runHeuristic(const HeuristicArgs& args) {
   if (!args.csv.empty()) writeCsv(h, args.csv);
 
   size_t counts[4] = {0, 0, 0, 0};
-  for (TerrainClass c : g.classes()) ++counts[static_cast<int>(c)];
+  for (TerrainClass c : g.classes())
+    ++counts[static_cast<int>(c)];
   const auto t = h.timings();
   if (args.json) {
     nlohmann::json j;
@@ -206,7 +209,9 @@ void runHeuristic(const HeuristicArgs& args) {
     j["edges"] = g.numEdges();
     j["traversable_vertices"] = g.numTraversable();
     j["reachable_vertices"] = h.numReachable();
-    j["classes"] = {{"flat", counts[0]}, {"slope", counts[1]}, {"step_edge", counts[2]},
+    j["classes"] = {{"flat", counts[0]},
+                    {"slope", counts[1]},
+                    {"step_edge", counts[2]},
                     {"obstacle", counts[3]}};
     j["timings_s"] = {{"surface", t.surface}, {"normals", t.normals},   {"classify", t.classify},
                       {"graph", t.graph},     {"dijkstra", t.dijkstra}, {"kdtree", t.kdtree},
@@ -245,8 +250,9 @@ void runHeuristic(const HeuristicArgs& args) {
 void registerHeuristicCommand(CLI::App& app) {
   auto args = std::make_shared<HeuristicArgs>();
   CLI::App* cmd = app.add_subcommand(
-      "heuristic", "Build the traversability graph and the cost-to-go to a goal; report sizes, "
-                   "timings and h at the start/sample points");
+      "heuristic",
+      "Build the traversability graph and the cost-to-go to a goal; report sizes, "
+      "timings and h at the start/sample points");
   cmd->add_option("--map", args->map, "map file (.bt/.ot/.pcd/.ply/.stl) or builtin:NAME[:k=v,...]")
       ->required();
   cmd->add_option("--goal", args->goal,

@@ -14,6 +14,7 @@ inline constexpr double kUnreachable = std::numeric_limits<double>::infinity();
 /// @brief Minimum cumulative weight from every vertex to the nearest source (multi-source
 /// Dijkstra, Boost.Graph `dijkstra_shortest_paths` on the CSR graph); sources get 0,
 /// unreachable vertices kUnreachable. Throws Error(kInvalidInput) for an out-of-range source.
-std::vector<double> computeCostToGo(const WeightedGraph& graph, const std::vector<uint32_t>& sources);
+std::vector<double> computeCostToGo(const WeightedGraph& graph,
+                                    const std::vector<uint32_t>& sources);
 
 }  // namespace tracked_planner::traversability

@@ -17,7 +17,7 @@ namespace tracked_planner::traversability {
 struct SnappedGoal {
   uint32_t vertex = 0;                                 ///< @brief Graph vertex of the goal.
   Eigen::Vector3d position = Eigen::Vector3d::Zero();  ///< @brief Its contact point.
-  double distance = 0.0;  ///< @brief How far the goal was moved (m).
+  double distance = 0.0;                               ///< @brief How far the goal was moved (m).
 };
 
 /// @brief Snaps a goal (ground-contact point) to the nearest traversable vertex within

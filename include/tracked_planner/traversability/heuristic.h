@@ -6,8 +6,8 @@
 #include <memory>
 #include <vector>
 
-#include <Eigen/Core>
 #include <octomap/OcTree.h>
+#include <Eigen/Core>
 
 #include "tracked_planner/traversability/cost_to_go.h"
 #include "tracked_planner/traversability/goal_snapping.h"
@@ -38,8 +38,8 @@ class TraversabilityGraph {
  public:
   /// @brief Runs the per-map pipeline. Throws Error(kInvalidInput) for bad settings, an empty
   /// map or a map without surface.
-  static std::shared_ptr<const TraversabilityGraph> build(const octomap::OcTree& tree,
-                                                          const TraversabilitySettings& settings = {});
+  static std::shared_ptr<const TraversabilityGraph> build(
+      const octomap::OcTree& tree, const TraversabilitySettings& settings = {});
 
   /// @brief Number of vertices (all surface points, obstacles included).
   size_t numVertices() const { return surface_.size(); }
@@ -64,11 +64,11 @@ class TraversabilityGraph {
 
   /// @brief Stage outputs, for tests, debugging and visualisation.
   const OccupancyColumns& columns() const { return columns_; }
-  const Surface& surface() const { return surface_; }                ///< @brief See columns().
-  const SurfaceNormals& surfaceNormals() const { return normals_; }  ///< @brief See columns().
+  const Surface& surface() const { return surface_; }                  ///< @brief See columns().
+  const SurfaceNormals& surfaceNormals() const { return normals_; }    ///< @brief See columns().
   const TerrainAttributes& attributes() const { return attributes_; }  ///< @brief See columns().
-  const WeightedGraph& graph() const { return graph_; }              ///< @brief See columns().
-  const VertexLookup& lookup() const { return *lookup_; }            ///< @brief See columns().
+  const WeightedGraph& graph() const { return graph_; }                ///< @brief See columns().
+  const VertexLookup& lookup() const { return *lookup_; }              ///< @brief See columns().
   /// @brief The settings the graph was built with.
   const TraversabilitySettings& settings() const { return settings_; }
   /// @brief Stage timings (dijkstra is 0: it is per goal).

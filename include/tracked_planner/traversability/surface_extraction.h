@@ -4,8 +4,8 @@
 #include <cstdint>
 #include <vector>
 
-#include <Eigen/Core>
 #include <octomap/OcTree.h>
+#include <Eigen/Core>
 
 #include "tracked_planner/traversability/occupancy_columns.h"
 #include "tracked_planner/traversability/settings.h"

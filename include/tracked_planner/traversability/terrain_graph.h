@@ -26,9 +26,9 @@ struct WeightedEdge {
 class WeightedGraph {
  public:
   /// @brief BGL graph type; edge weights are indexed by the CSR edge index.
-  using Bgl = boost::compressed_sparse_row_graph<boost::directedS, boost::no_property,
-                                                 boost::no_property, boost::no_property,
-                                                 uint32_t, uint32_t>;
+  using Bgl =
+      boost::compressed_sparse_row_graph<boost::directedS, boost::no_property, boost::no_property,
+                                         boost::no_property, uint32_t, uint32_t>;
 
   /// @brief An empty graph.
   WeightedGraph() = default;

@@ -24,7 +24,8 @@ SnappedGoal snapGoal(const Eigen::Vector3d& goal, const OccupancyColumns& column
                      const WeightedGraph& graph, const VertexLookup& traversable_lookup,
                      const TraversabilitySettings& settings) {
   const double tol = settings.goal_snap_tolerance;
-  if (!goal.allFinite()) throw Error(Status::kInvalidGoal, "goal " + describe(goal) + " is not finite");
+  if (!goal.allFinite())
+    throw Error(Status::kInvalidGoal, "goal " + describe(goal) + " is not finite");
 
   int cx = 0, cy = 0;
   if (!columns.columnOf(goal.x(), goal.y(), &cx, &cy)) {
@@ -82,13 +83,15 @@ SnappedGoal snapGoal(const Eigen::Vector3d& goal, const OccupancyColumns& column
     std::ostringstream os;
     os.precision(3);
     os << "goal " << describe(goal) << " is on non-traversable terrain ("
-       << toString(attributes.classes[nearest_any]) << ", slope " << attributes.slope_deg[nearest_any]
-       << " deg) with no traversable point within " << tol << " m";
+       << toString(attributes.classes[nearest_any]) << ", slope "
+       << attributes.slope_deg[nearest_any] << " deg) with no traversable point within " << tol
+       << " m";
     throw Error(Status::kUnreachableGoal, os.str());
   }
   if (graph.degree(v) == 0) {
-    throw Error(Status::kUnreachableGoal,
-                "goal " + describe(goal) + " snaps to an isolated point with no traversable neighbour");
+    throw Error(
+        Status::kUnreachableGoal,
+        "goal " + describe(goal) + " snaps to an isolated point with no traversable neighbour");
   }
   SnappedGoal s;
   s.vertex = v;

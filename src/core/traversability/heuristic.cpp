@@ -1,7 +1,7 @@
 #include "tracked_planner/traversability/heuristic.h"
 
-#include <chrono>
 #include <algorithm>
+#include <chrono>
 #include <limits>
 
 #include "tracked_planner/common/status.h"
@@ -69,7 +69,8 @@ void TraversabilityGraph::buildColumnCells() {
   }
 }
 
-uint32_t TraversabilityGraph::nearestTraversable(const Eigen::Vector3d& p, double max_distance) const {
+uint32_t TraversabilityGraph::nearestTraversable(const Eigen::Vector3d& p,
+                                                 double max_distance) const {
   if (!p.allFinite() || !(max_distance >= 0.0)) return VertexLookup::kNone;
   int cx = 0, cy = 0;
   if (columns_.columnOf(p.x(), p.y(), &cx, &cy)) {
@@ -119,8 +120,8 @@ Heuristic::Heuristic(std::shared_ptr<const TraversabilityGraph> graph, const Eig
   const TraversabilityGraph& g = *graph_;
   max_distance_ = g.settings().lookup_max_distance;
   const auto t = Clock::now();
-  goal_ = snapGoal(goal, g.columns(), g.surface(), g.attributes(), g.graph(), g.lookup(),
-                   g.settings());
+  goal_ =
+      snapGoal(goal, g.columns(), g.surface(), g.attributes(), g.graph(), g.lookup(), g.settings());
 
   // Sources: vertices connected to the snapped goal without leaving the goal ball, so a floor
   // above or below inside the radius does not become a goal.
@@ -141,7 +142,8 @@ Heuristic::Heuristic(std::shared_ptr<const TraversabilityGraph> graph, const Eig
   dijkstra_s_ = std::chrono::duration<double>(Clock::now() - t).count();
 
   num_reachable_ = 0;
-  for (double l : labels_) num_reachable_ += std::isfinite(l) ? 1 : 0;
+  for (double l : labels_)
+    num_reachable_ += std::isfinite(l) ? 1 : 0;
 }
 
 double Heuristic::h(const Eigen::Vector3d& p) const {
@@ -150,7 +152,8 @@ double Heuristic::h(const Eigen::Vector3d& p) const {
 }
 
 void Heuristic::h(const Eigen::Vector3d* points, size_t count, double* out) const {
-  for (size_t i = 0; i < count; ++i) out[i] = h(points[i]);
+  for (size_t i = 0; i < count; ++i)
+    out[i] = h(points[i]);
 }
 
 std::vector<double> Heuristic::h(const std::vector<Eigen::Vector3d>& points) const {

@@ -68,12 +68,15 @@ OccupancyColumns OccupancyColumns::fromOctree(const octomap::OcTree& tree) {
   // Counting sort by column, then sort heights inside each (short) column.
   const size_t ncols = c.numColumns();
   std::vector<uint32_t> begin(ncols + 1, 0);
-  for (const auto& k : keys) ++begin[c.index(k.x - min_x, k.y - min_y) + 1];
-  for (size_t i = 0; i < ncols; ++i) begin[i + 1] += begin[i];
+  for (const auto& k : keys)
+    ++begin[c.index(k.x - min_x, k.y - min_y) + 1];
+  for (size_t i = 0; i < ncols; ++i)
+    begin[i + 1] += begin[i];
   std::vector<uint16_t> heights(keys.size());
   {
     std::vector<uint32_t> fill(begin.begin(), begin.end() - 1);
-    for (const auto& k : keys) heights[fill[c.index(k.x - min_x, k.y - min_y)]++] = k.z;
+    for (const auto& k : keys)
+      heights[fill[c.index(k.x - min_x, k.y - min_y)]++] = k.z;
   }
   keys.clear();
   keys.shrink_to_fit();
@@ -88,7 +91,8 @@ OccupancyColumns OccupancyColumns::fromOctree(const octomap::OcTree& tree) {
     for (auto it = first; it != last;) {
       OccupiedRun run{*it, *it};
       ++it;
-      while (it != last && *it == run.hi + 1) run.hi = *it++;
+      while (it != last && *it == run.hi + 1)
+        run.hi = *it++;
       c.runs_.push_back(run);
     }
     c.run_begin_[col + 1] = static_cast<uint32_t>(c.runs_.size());

@@ -124,7 +124,8 @@ TraversabilitySettings loadTraversabilitySettings(const std::string& path) {
   } catch (const YAML::Exception& e) {
     fail("'" + path + "': " + e.msg);
   }
-  if (root.IsMap() && root["traversability"]) return traversabilitySettingsFromYaml(root["traversability"]);
+  if (root.IsMap() && root["traversability"])
+    return traversabilitySettingsFromYaml(root["traversability"]);
   return traversabilitySettingsFromYaml(root);
 }
 

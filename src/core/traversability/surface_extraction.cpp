@@ -62,9 +62,8 @@ Surface extractSurface(const octomap::OcTree& tree, const OccupancyColumns& colu
     }
   }
   if (s.points.empty()) {
-    throw Error(Status::kInvalidInput,
-                "map has no surface with the required clearance (" +
-                    std::to_string(settings.min_clearance) + " m)");
+    throw Error(Status::kInvalidInput, "map has no surface with the required clearance (" +
+                                           std::to_string(settings.min_clearance) + " m)");
   }
   return s;
 }

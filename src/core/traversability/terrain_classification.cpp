@@ -16,10 +16,12 @@ void maxFilterLine(const float* in, float* out, int n, size_t step, int half) {
   int head = 0, tail = 0;
   for (int i = 0, next = 0; i < n; ++i) {
     for (; next < n && next <= i + half; ++next) {
-      while (tail > head && in[dq[tail - 1] * step] <= in[next * step]) --tail;
+      while (tail > head && in[dq[tail - 1] * step] <= in[next * step])
+        --tail;
       dq[tail++] = next;
     }
-    while (dq[head] < i - half) ++head;
+    while (dq[head] < i - half)
+      ++head;
     out[i * step] = in[dq[head] * step];
   }
 }
@@ -39,8 +41,8 @@ std::vector<float> maxTopsAround(const OccupancyColumns& columns, int half) {
     maxFilterLine(&top[columns.index(x, 0)], &tmp[columns.index(x, 0)], ny, 1, half);
   }
   for (int y = 0; y < ny; ++y) {
-    maxFilterLine(&tmp[columns.index(0, y)], &top[columns.index(0, y)], nx,
-                  static_cast<size_t>(ny), half);
+    maxFilterLine(&tmp[columns.index(0, y)], &top[columns.index(0, y)], nx, static_cast<size_t>(ny),
+                  half);
   }
   return top;
 }
@@ -75,8 +77,9 @@ TerrainAttributes classifyTerrain(const Surface& surface, const SurfaceNormals& 
   const double r_soft = 0.5 * std::hypot(settings.footprint_length, settings.footprint_width);
   auto body_offsets = columnOffsetsWithin(r_soft, res);
   // Nearest first: the first collision found is the obstacle distance.
-  std::stable_sort(body_offsets.begin(), body_offsets.end(),
-                   [](const ColumnOffset& a, const ColumnOffset& b) { return a.distance < b.distance; });
+  std::stable_sort(
+      body_offsets.begin(), body_offsets.end(),
+      [](const ColumnOffset& a, const ColumnOffset& b) { return a.distance < b.distance; });
   // Support is sampled on a lattice of about 0.1 m: plenty for a fraction, 4x cheaper at 5 cm.
   const int stride = std::max(1, static_cast<int>(std::floor(0.1 / res + 1e-9)));
   std::vector<ColumnOffset> support_offsets;
@@ -186,11 +189,10 @@ TerrainAttributes classifyTerrain(const Surface& surface, const SurfaceNormals& 
     const double proximity_term =
         obstacle < r_soft + 1e-9 ? std::clamp((r_soft - obstacle) / (r_soft - r_hard), 0.0, 1.0)
                                  : 0.0;
-    a.cost[i] = static_cast<float>(1.0 + settings.slope_weight * slope_term * slope_term +
-                                   settings.roughness_weight * rough_term +
-                                   settings.step_weight * step_term +
-                                   settings.clearance_weight * clearance_term +
-                                   settings.proximity_weight * proximity_term);
+    a.cost[i] = static_cast<float>(
+        1.0 + settings.slope_weight * slope_term * slope_term +
+        settings.roughness_weight * rough_term + settings.step_weight * step_term +
+        settings.clearance_weight * clearance_term + settings.proximity_weight * proximity_term);
   }
   return a;
 }

@@ -12,12 +12,14 @@ namespace {
 constexpr uint32_t VertexNone = 0xFFFFFFFFu;
 }  // namespace
 
-WeightedGraph WeightedGraph::fromEdges(size_t num_vertices, const std::vector<WeightedEdge>& edges) {
+WeightedGraph WeightedGraph::fromEdges(size_t num_vertices,
+                                       const std::vector<WeightedEdge>& edges) {
   for (const auto& e : edges) {
     if (e.u >= num_vertices || e.v >= num_vertices) {
       throw Error(Status::kInvalidInput, "graph edge refers to a vertex out of range");
     }
-    if (!(e.weight >= 0.0)) throw Error(Status::kInvalidInput, "graph edge weight is negative or NaN");
+    if (!(e.weight >= 0.0))
+      throw Error(Status::kInvalidInput, "graph edge weight is negative or NaN");
   }
   // Counting sort of both directions by source: linear, and CSR wants sorted sources.
   std::vector<uint32_t> begin(num_vertices + 1, 0);
@@ -25,7 +27,8 @@ WeightedGraph WeightedGraph::fromEdges(size_t num_vertices, const std::vector<We
     ++begin[e.u + 1];
     ++begin[e.v + 1];
   }
-  for (size_t i = 0; i < num_vertices; ++i) begin[i + 1] += begin[i];
+  for (size_t i = 0; i < num_vertices; ++i)
+    begin[i + 1] += begin[i];
   std::vector<std::pair<uint32_t, uint32_t>> arcs(edges.size() * 2);
   std::vector<double> w(edges.size() * 2);
   for (const auto& e : edges) {
@@ -51,7 +54,9 @@ WeightedGraph WeightedGraph::fromSortedArcs(size_t num_vertices,
   return g;
 }
 
-size_t WeightedGraph::degree(uint32_t v) const { return boost::out_degree(v, graph_); }
+size_t WeightedGraph::degree(uint32_t v) const {
+  return boost::out_degree(v, graph_);
+}
 
 WeightedGraph buildTerrainGraph(const Surface& surface, const TerrainAttributes& attributes,
                                 const OccupancyColumns& columns,
@@ -91,7 +96,8 @@ WeightedGraph buildTerrainGraph(const Surface& surface, const TerrainAttributes&
     for (const auto& o : directions) {
       // March to the first column with surface on u's level; columns without it (scan holes)
       // are bridged up to max_gap unless an occupied voxel stands in the body band.
-      const int steps = std::max(1, static_cast<int>(std::floor(settings.max_gap / o.distance + 1e-9)));
+      const int steps =
+          std::max(1, static_cast<int>(std::floor(settings.max_gap / o.distance + 1e-9)));
       int k = 1;
       uint32_t v = VertexNone;
       for (; k <= steps; ++k) {

@@ -47,8 +47,9 @@ class NearestWithin {
 }  // namespace
 
 struct VertexLookup::Index {
-  using Tree = nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<float, PointsAdaptor>,
-                                                   PointsAdaptor, 3, uint32_t>;
+  using Tree =
+      nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<float, PointsAdaptor>,
+                                          PointsAdaptor, 3, uint32_t>;
   PointsAdaptor adaptor;
   Tree tree;
   explicit Index(const std::vector<Eigen::Vector3f>* points)

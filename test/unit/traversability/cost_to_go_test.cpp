@@ -15,7 +15,8 @@ namespace {
 std::vector<double> bellmanFord(size_t n, const std::vector<WeightedEdge>& edges,
                                 const std::vector<uint32_t>& sources) {
   std::vector<double> d(n, kUnreachable);
-  for (uint32_t s : sources) d[s] = 0.0;
+  for (uint32_t s : sources)
+    d[s] = 0.0;
   for (size_t it = 0; it + 1 < n; ++it) {
     bool changed = false;
     for (const auto& e : edges) {
@@ -44,7 +45,8 @@ TEST(CostToGo, MatchesBellmanFordOnRandomGraphs) {
     }
     std::vector<uint32_t> sources;
     const size_t ns = 1 + rng() % 3;
-    for (size_t k = 0; k < ns; ++k) sources.push_back(static_cast<uint32_t>(rng() % n));
+    for (size_t k = 0; k < ns; ++k)
+      sources.push_back(static_cast<uint32_t>(rng() % n));
 
     const WeightedGraph g = WeightedGraph::fromEdges(n, edges);
     EXPECT_EQ(g.numEdges(), m);
@@ -63,7 +65,8 @@ TEST(CostToGo, MatchesBellmanFordOnRandomGraphs) {
 
 TEST(CostToGo, NoSourcesMeansAllUnreachable) {
   const WeightedGraph g = WeightedGraph::fromEdges(3, {{0, 1, 1.0}, {1, 2, 1.0}});
-  for (double d : computeCostToGo(g, {})) EXPECT_TRUE(std::isinf(d));
+  for (double d : computeCostToGo(g, {}))
+    EXPECT_TRUE(std::isinf(d));
 }
 
 TEST(CostToGo, RejectsBadInput) {

@@ -185,8 +185,8 @@ TEST(HeuristicWorlds, LookupFartherThanThresholdIsUnknown) {
   const auto world = terrain::makeBuiltinWorld("flat", 0.1);
   const Heuristic h = buildHeuristic(*world.tree, world.goal, 0.0);
   const double t = h.graph().settings().lookup_max_distance;
-  EXPECT_TRUE(Heuristic::isUnknown(h.h({0.0, 0.0, t + 0.2})));   // above the ground
-  EXPECT_TRUE(Heuristic::isUnknown(h.h({50.0, 0.0, 0.0})));      // off the map
+  EXPECT_TRUE(Heuristic::isUnknown(h.h({0.0, 0.0, t + 0.2})));  // above the ground
+  EXPECT_TRUE(Heuristic::isUnknown(h.h({50.0, 0.0, 0.0})));     // off the map
   EXPECT_TRUE(Heuristic::isUnknown(h.h({std::nan(""), 0.0, 0.0})));
   EXPECT_TRUE(std::isfinite(h.h({0.0, 0.0, t - 0.1})));
   const std::vector<Eigen::Vector3d> batch{{0.0, 0.0, 0.0}, {50.0, 0.0, 0.0}, {1.0, 1.0, 0.0}};
@@ -224,16 +224,19 @@ TEST(HeuristicWorlds, ConcurrentQueriesMatchSerialOnes) {
   std::mt19937 rng(99);
   std::uniform_real_distribution<double> ux(-3.0, 10.0), uy(-4.0, 4.0), uz(-0.2, 1.0);
   std::vector<Eigen::Vector3d> points(20000);
-  for (auto& p : points) p = {ux(rng), uy(rng), uz(rng)};
+  for (auto& p : points)
+    p = {ux(rng), uy(rng), uz(rng)};
   const std::vector<double> serial = h.h(points);
   std::vector<std::vector<double>> results(4, std::vector<double>(points.size()));
   std::vector<std::thread> threads;
   for (size_t t = 0; t < results.size(); ++t) {
     threads.emplace_back([&, t] {
-      for (size_t i = 0; i < points.size(); ++i) results[t][i] = h.h(points[(i + 977 * t) % points.size()]);
+      for (size_t i = 0; i < points.size(); ++i)
+        results[t][i] = h.h(points[(i + 977 * t) % points.size()]);
     });
   }
-  for (auto& t : threads) t.join();
+  for (auto& t : threads)
+    t.join();
   for (size_t t = 0; t < results.size(); ++t) {
     for (size_t i = 0; i < points.size(); i += 7) {
       const double a = results[t][i], b = serial[(i + 977 * t) % points.size()];
@@ -249,7 +252,7 @@ TEST(HeuristicWorlds, BadInputGivesTypedErrors) {
   const double res = 0.1;
   octomap::OcTree tree(res);
   addGround(tree, -3.0, 8.0, -3.0, 3.0);
-  fillBox(tree, {4.5, -0.5, 0.0}, {5.5, 0.5, 1.5});  // a 1.5 m block
+  fillBox(tree, {4.5, -0.5, 0.0}, {5.5, 0.5, 1.5});   // a 1.5 m block
   fillBox(tree, {-1.0, 2.0, 0.0}, {-0.8, 2.2, 1.0});  // a 0.2 m pole
   finish(tree);
   const auto g = TraversabilityGraph::build(tree);
@@ -261,7 +264,7 @@ TEST(HeuristicWorlds, BadInputGivesTypedErrors) {
   EXPECT_EQ(status({5.0, 0.0, 0.5}), Status::kInvalidGoal);  // inside the block
   EXPECT_EQ(status({std::nan(""), 0.0, 0.0}), Status::kInvalidGoal);
   EXPECT_EQ(status({0.0, std::numeric_limits<double>::infinity(), 0.0}), Status::kInvalidGoal);
-  EXPECT_EQ(status({40.0, 0.0, 0.0}), Status::kInvalidGoal);  // off the map
+  EXPECT_EQ(status({40.0, 0.0, 0.0}), Status::kInvalidGoal);      // off the map
   EXPECT_EQ(status({-0.9, 2.1, 1.0}), Status::kUnreachableGoal);  // on top of the pole
   EXPECT_EQ(statusOf([&] { Heuristic(g, {0.0, 0.0, 0.0}, -1.0); }), Status::kInvalidGoal);
   // Small offsets are snapped.

@@ -12,10 +12,13 @@
 namespace tracked_planner::traversability {
 namespace {
 
-TEST(TraversabilitySettings, DefaultsAreValid) { EXPECT_NO_THROW(TraversabilitySettings{}.validate()); }
+TEST(TraversabilitySettings, DefaultsAreValid) {
+  EXPECT_NO_THROW(TraversabilitySettings{}.validate());
+}
 
 TEST(TraversabilitySettings, ConfigFileMatchesDefaults) {
-  const auto s = loadTraversabilitySettings(std::string(TP_SOURCE_DIR) + "/config/traversability.yaml");
+  const auto s =
+      loadTraversabilitySettings(std::string(TP_SOURCE_DIR) + "/config/traversability.yaml");
   const TraversabilitySettings d;
   EXPECT_EQ(s.max_slope_deg, d.max_slope_deg);
   EXPECT_EQ(s.max_step, d.max_step);
@@ -30,7 +33,9 @@ TEST(TraversabilitySettings, ConfigFileMatchesDefaults) {
 }
 
 TEST(TraversabilitySettings, YamlOverridesAndRejects) {
-  auto parse = [](const std::string& text) { return traversabilitySettingsFromYaml(YAML::Load(text)); };
+  auto parse = [](const std::string& text) {
+    return traversabilitySettingsFromYaml(YAML::Load(text));
+  };
   const auto s = parse("max_step: 0.1\nunknown_is_free: false\nmin_normal_neighbours: 6");
   EXPECT_EQ(s.max_step, 0.1);
   EXPECT_FALSE(s.unknown_is_free);

@@ -69,13 +69,15 @@ TEST(Surface, UnknownSpaceCanBeTreatedAsOccupied) {
   // Mark the air above half of the ground as known free.
   for (double x = 0.05; x < 1.0; x += 0.1) {
     for (double y = 0.05; y < 1.0; y += 0.1) {
-      for (double z = 0.05; z < 1.0; z += 0.1) tree.updateNode(x, y, z, false);
+      for (double z = 0.05; z < 1.0; z += 0.1)
+        tree.updateNode(x, y, z, false);
     }
   }
   const auto columns2 = OccupancyColumns::fromOctree(tree);
   const Surface s = extractSurface(tree, columns2, conservative);
   EXPECT_EQ(s.size(), 100u);
-  for (const auto& p : s.points) EXPECT_LT(p.x(), 1.0);
+  for (const auto& p : s.points)
+    EXPECT_LT(p.x(), 1.0);
 }
 
 TEST(Surface, NormalsAndClassesOnARampAndAWall) {

@@ -6,8 +6,8 @@
 #include <cmath>
 #include <memory>
 
-#include <Eigen/Core>
 #include <octomap/OcTree.h>
+#include <Eigen/Core>
 
 namespace tracked_planner::traversability::test {
 
