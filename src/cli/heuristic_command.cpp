@@ -123,8 +123,8 @@ void writePng(const Heuristic& h, const HeuristicArgs& args, const Eigen::Vector
   const std::string script = plotScript();
   std::string cmd = "/usr/bin/python3 " + quote(script) + " --data " + quote(data) + " --out " +
                     quote(args.png) + " --resolution " + std::to_string(g.columns().resolution()) +
-                    " --goal " + quote(csv(h.goal())) + " --title " + quote(args.map);
-  if (start != nullptr) cmd += " --start " + quote(csv(*start));
+                    " --goal=" + quote(csv(h.goal())) + " --title " + quote(args.map);
+  if (start != nullptr) cmd += " --start=" + quote(csv(*start));
   if (multilevel) cmd += " --multilevel";
   cmd += " 1>&2";  // stdout carries the JSON
   const int rc = std::system(cmd.c_str());
