@@ -156,9 +156,45 @@ Eigen::Vector2d Simulation::achievedTrackSpeeds() const {
   return Eigen::Vector2d(vehicle_model_->achievedTrackSpeed(0), vehicle_model_->achievedTrackSpeed(1));
 }
 
+namespace {
+
+// dBodySetQuaternion normalises q and recomputes R from it, while the integrator leaves its own
+// R and a q that normalising again changes in the last bits (for 13 % of quaternions no
+// number of normalisations reaches a fixed point). After each step every body is set to the
+// nearest quaternion, within two ulps per component, that normalisation leaves unchanged:
+// the live state is then exactly what restore() rebuilds from a snapshot, so motions planned
+// with a restore every propagation step and a continuous re-simulation agree bitwise.
+bool setIfFixed(dBodyID body, const dQuaternion q) {
+  dBodySetQuaternion(body, q);
+  const dReal* after = dBodyGetQuaternion(body);
+  return after[0] == q[0] && after[1] == q[1] && after[2] == q[2] && after[3] == q[3];
+}
+
+void canonicaliseOrientation(dBodyID body) {
+  const dReal* current = dBodyGetQuaternion(body);
+  const dQuaternion q = {current[0], current[1], current[2], current[3]};
+  for (int radius = 1; radius <= 2; ++radius) {
+    const int width = 2 * radius + 1;
+    const int count = width * width * width * width;
+    for (int code = 0; code < count; ++code) {
+      dQuaternion c;
+      for (int i = 0, rest = code; i < 4; ++i, rest /= width) {
+        const int ulps = rest % width - radius;
+        c[i] = q[i];
+        for (int u = 0; u < std::abs(ulps); ++u) c[i] = std::nextafter(c[i], ulps > 0 ? 2.0 : -2.0);
+      }
+      if (setIfFixed(body, c)) return;
+    }
+  }
+  dBodySetQuaternion(body, q);  // no fixed point nearby (rare): the closest we have
+}
+
+}  // namespace
+
 void Simulation::step() {
   vehicle_model_->prepareStep();
   world_->step();
+  for (dBodyID body : vehicle_model_->bodies()) canonicaliseOrientation(body);
   time_ += settings_.step;
 }
 
