@@ -102,6 +102,7 @@ add_dependencies(tracked_planner_ros ${PROJECT_NAME}_generate_messages_cpp)
 file(GLOB TP_CLI_SOURCES CONFIGURE_DEPENDS src/cli/*.cpp)
 add_executable(tracked_planner_cli src/tools/tracked_planner_cli.cpp ${TP_CLI_SOURCES})
 target_include_directories(tracked_planner_cli PRIVATE src)
+target_compile_definitions(tracked_planner_cli PRIVATE TP_SOURCE_DIR="${TP_REPO_DIR}")
 target_compile_options(tracked_planner_cli PRIVATE ${TP_WARNINGS})
 target_link_libraries(tracked_planner_cli tracked_planner_core CLI11::CLI11
                       nlohmann_json::nlohmann_json)

@@ -28,7 +28,7 @@ APT_PACKAGES := \
   libnanoflann-dev libboost-graph-dev python3-matplotlib python3-numpy clang-format
 VIEWER_PACKAGES := rviz xvfb imagemagick
 
-.PHONY: all deps deps-viewer ws build target test demo format format-check clean bench-heuristic bench-physics
+.PHONY: all deps deps-viewer ws build target test demo format format-check clean bench-heuristic bench-planner bench-physics
 
 all: build
 
@@ -74,15 +74,23 @@ test: build
 	cd $(WS) && catkin_make $(CMAKE_ARGS) -j1 run_tests | tee $(WS)/run_tests.log | grep -E '^\[( +OK|  FAILED|  PASSED|  SKIPPED|==========)|^SKIP|error|Error' || true
 	@$(SETUP) && bash $(ROOT)/scripts/test_summary.sh $(WS)/build/test_results
 
+# The main job on the bundled map: plan across the rescue world, validate, draw.
 demo: build
 	@mkdir -p $(ROOT)/demo_out
 	@$(SETUP) && rosrun tracked_planner tracked_planner_cli convert --in builtin:rescue \
-	  --out $(ROOT)/demo_out/map.bt --json > $(ROOT)/demo_out/map.json
-	@/usr/bin/python3 -c "import json; m = json.load(open('$(ROOT)/demo_out/map.json')); \
-	  lo, hi = m['bounds']['min'], m['bounds']['max']; \
-	  print('demo: builtin:rescue -> demo_out/map.bt: %d occupied leaves at %.2f m, ' \
-	  'x %.1f..%.1f y %.1f..%.1f z %.1f..%.1f m, %.1f MiB' % (m['occupied_leaves'], \
-	  m['resolution'], lo[0], hi[0], lo[1], hi[1], lo[2], hi[2], m['memory_bytes'] / 2**20))"
+	  --out $(ROOT)/demo_out/map.bt > /dev/null
+	@$(SETUP) && rosrun tracked_planner tracked_planner_cli plan --map builtin:rescue \
+	  --seed 1 --time-limit 60 --out $(ROOT)/demo_out
+
+# Planner benchmark (planner issue): heuristic k = 8 against OMPL's sampler, side by side.
+BENCH_PLANNER_ARGS ?= --scenarios step,stairs --planners kpiece --k none,8 --models surface \
+                      --seeds 5 --time-limit 60
+bench-planner: build
+	@mkdir -p $(ROOT)/bench
+	$(CLI) bench $(BENCH_PLANNER_ARGS) --out $(ROOT)/bench/planner_results.json
+	/usr/bin/python3 $(ROOT)/scripts/bench_report.py $(ROOT)/bench/planner_results.json \
+	  --markdown $(ROOT)/bench/RESULTS.md --section planner \
+	  --title "Planner: heuristic-guided KPIECE1 against OMPL's own sampler"
 
 # Terrain heuristic benchmark, pinned to one core (figures in bench/RESULTS.md).
 bench-heuristic: deps ws

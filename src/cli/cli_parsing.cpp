@@ -1,6 +1,7 @@
 #include "cli/cli_parsing.h"
 
 #include <cmath>
+#include <cstdlib>
 #include <iostream>
 #include <sstream>
 
@@ -42,6 +43,29 @@ nlohmann::json toJson(const terrain::MapSummary& s) {
           {"occupied_voxels", s.occupied_voxels},
           {"nodes", s.nodes},
           {"memory_bytes", s.memory_bytes}};
+}
+
+std::string configPath(const std::string& file) {
+  return std::string(TP_SOURCE_DIR) + "/config/" + file;
+}
+
+std::string scriptPath(const std::string& file) {
+  return std::string(TP_SOURCE_DIR) + "/scripts/" + file;
+}
+
+std::string shellQuote(const std::string& text) {
+  std::string quoted = "'";
+  for (char c : text) quoted += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return quoted + "'";
+}
+
+void runScript(const std::string& script, const std::string& args) {
+  const std::string path = scriptPath(script);
+  const std::string cmd = "/usr/bin/python3 " + shellQuote(path) + " " + args + " 1>&2";
+  const int rc = std::system(cmd.c_str());
+  if (rc != 0) {
+    throw Error(Status::kError, script + " failed (exit status " + std::to_string(rc) + ")");
+  }
 }
 
 void printJson(const nlohmann::json& value) { std::cout << value.dump(2) << std::endl; }

@@ -18,6 +18,19 @@ std::vector<double> parseNumbers(const std::string& text, std::size_t count,
 /// @brief The JSON form of a map summary (resolution, bounds, counts, memory).
 nlohmann::json toJson(const terrain::MapSummary& summary);
 
+/// @brief Path of a file in the package's config/ folder.
+std::string configPath(const std::string& file);
+
+/// @brief Path of a helper script in the package's scripts/ folder.
+std::string scriptPath(const std::string& file);
+
+/// @brief Runs a Python helper script from scripts/ with Debian's python3 and `args` (already
+/// shell-quoted); its output goes to stderr. Throws Error(kError) if it fails.
+void runScript(const std::string& script, const std::string& args);
+
+/// @brief Quotes a string for the shell.
+std::string shellQuote(const std::string& text);
+
 /// @brief Prints `value` as indented JSON on stdout.
 void printJson(const nlohmann::json& value);
 

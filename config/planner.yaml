@@ -1,0 +1,19 @@
+# Planner settings (mirrors planning::PlannerSettings; every key optional).
+planner:
+  planner: kpiece            # kpiece | rrt | sst | est | pdst
+  controls_per_step: 8       # k: simulated candidates ranked by the heuristic per expansion
+  use_heuristic: true        # false: OMPL's own control samplers
+  model: surface             # chain (faithful grousered chains) | surface (fast)
+  time_limit: 60.0           # s
+  seed: 1                    # same seed, same plan
+  goal_radius: 0.5           # m around the goal's ground contact point
+  propagation_step: 0.1      # s of simulation per OMPL propagation step
+  min_control_steps: 5       # shortest control (propagation steps)
+  max_control_steps: 20      # longest control (propagation steps)
+  workers: 1                 # threads simulating the k candidates
+  max_roll_deg: 45.0
+  max_pitch_deg: 50.0
+  reject_chassis_contact: true
+  map_margin: 0.5            # m the chassis may leave the map's x/y bounds
+  max_tree_states: 200000
+  planner_params: {}         # OMPL parameters by name, e.g. {goal_bias: "0.1"}

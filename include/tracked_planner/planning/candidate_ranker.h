@@ -1,0 +1,68 @@
+#pragma once
+
+#include <atomic>
+#include <limits>
+#include <memory>
+#include <vector>
+
+#include <ompl/control/ControlSampler.h>
+#include <ompl/control/SpaceInformation.h>
+#include <ompl/util/RandomNumbers.h>
+
+#include "tracked_planner/planning/physics_state_space.h"
+#include "tracked_planner/planning/worker_pool.h"
+#include "tracked_planner/traversability/heuristic.h"
+
+namespace tracked_planner::planning {
+
+/// @brief Shared counters the samplers update and the planner reports.
+struct SearchStats {
+  std::atomic<std::size_t> expansions{0};  ///< calls of the samplers
+  std::atomic<double> best_h{std::numeric_limits<double>::infinity()};
+};
+
+/// @brief The heuristic step of the method: sample k controls with durations, simulate each
+/// from the source (through SpaceInformation::propagateWhileValid, so every candidate is a real
+/// simulated motion), rank the outcomes by h at their ground-contact point, keep the best.
+///
+/// Controls and durations are drawn on the calling thread, so the choice depends only on the
+/// seed; the k simulations may run on several workers. Unknown h ranks after every finite h;
+/// when no candidate has a finite h the first valid one is kept (plain random exploration).
+class CandidateRanker {
+ public:
+  /// @brief A ranker drawing `k` candidates per call.
+  CandidateRanker(const ompl::control::SpaceInformation* si, const PhysicsStateSpace* space,
+                  std::shared_ptr<const traversability::Heuristic> heuristic, int k,
+                  std::shared_ptr<WorkerPool> workers, std::shared_ptr<SearchStats> stats);
+  ~CandidateRanker();
+  CandidateRanker(const CandidateRanker&) = delete;
+  CandidateRanker& operator=(const CandidateRanker&) = delete;
+
+  /// @brief What choose() picked: the sampled duration and how many of its steps stayed valid
+  /// (both in propagation steps; valid_steps = 0 when no candidate lasted the minimum).
+  struct Choice {
+    unsigned duration = 0;
+    unsigned valid_steps = 0;
+  };
+
+  /// @brief The best candidate from `source`: its control into `control`, its final valid
+  /// state into `dest` if not null.
+  Choice choose(const ompl::base::State* source, ompl::control::Control* control,
+                ompl::base::State* dest);
+
+ private:
+  const ompl::control::SpaceInformation* si_;
+  const PhysicsStateSpace* space_;
+  std::shared_ptr<const traversability::Heuristic> heuristic_;
+  std::shared_ptr<WorkerPool> workers_;
+  std::shared_ptr<SearchStats> stats_;
+  ompl::control::ControlSamplerPtr sampler_;
+  ompl::RNG rng_;
+  std::vector<ompl::control::Control*> controls_;
+  std::vector<ompl::base::State*> results_;
+  std::vector<unsigned> durations_;
+  std::vector<unsigned> valid_steps_;
+  std::vector<double> scores_;
+};
+
+}  // namespace tracked_planner::planning

@@ -1,0 +1,50 @@
+#pragma once
+
+#include <atomic>
+#include <memory>
+
+#include <ompl/control/SpaceInformation.h>
+#include <ompl/control/StatePropagator.h>
+
+#include "tracked_planner/physics/health.h"
+#include "tracked_planner/planning/physics_state_space.h"
+#include "tracked_planner/planning/simulation_pool.h"
+
+namespace tracked_planner::planning {
+
+/// @brief Propagates a state by simulating it: restore the snapshot, command the track speeds,
+/// step the ODE world for the duration, snapshot the result and record its StateFlag bits.
+///
+/// Thread-safe: each thread simulates in its own world from the pool. Stops stepping early
+/// (flagging the result) once the state is non-finite or exploding, since nothing after that
+/// can be valid.
+class PhysicsPropagator : public ompl::control::StatePropagator {
+ public:
+  /// @brief A propagator over `space`, simulating in `pool`'s worlds.
+  PhysicsPropagator(ompl::control::SpaceInformation* si, const PhysicsStateSpace* space,
+                    std::shared_ptr<SimulationPool> pool, physics::HealthLimits limits = {});
+
+  /// @brief See the class comment.
+  void propagate(const ompl::base::State* state, const ompl::control::Control* control,
+                 double duration, ompl::base::State* result) const override;
+
+  /// @brief Simulated motions cannot be run backwards.
+  bool canPropagateBackward() const override { return false; }
+
+  /// @brief Number of propagate() calls so far.
+  std::size_t propagations() const { return propagations_.load(); }
+  /// @brief Physics steps simulated so far.
+  std::size_t physicsSteps() const { return physics_steps_.load(); }
+
+  /// @brief StateFlag bits for the simulation's current state.
+  static unsigned flagsOf(const physics::Simulation& sim, const physics::HealthLimits& limits);
+
+ private:
+  const PhysicsStateSpace* space_;
+  std::shared_ptr<SimulationPool> pool_;
+  physics::HealthLimits limits_;
+  mutable std::atomic<std::size_t> propagations_{0};
+  mutable std::atomic<std::size_t> physics_steps_{0};
+};
+
+}  // namespace tracked_planner::planning

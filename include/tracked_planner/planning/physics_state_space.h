@@ -1,0 +1,72 @@
+#pragma once
+
+#include <Eigen/Geometry>
+#include <ompl/base/spaces/RealVectorStateSpace.h>
+
+namespace tracked_planner::planning {
+
+/// @brief Validity facts the propagator records in a state, since they come from the step
+/// that produced it (contacts) and cannot be recomputed from poses alone.
+enum StateFlag : unsigned {
+  kFlagNonFinite = 1u << 0,
+  kFlagExploding = 1u << 1,
+  kFlagChassisContact = 1u << 2,
+};
+
+/// @brief OMPL state space holding the full physical state of the robot.
+///
+/// A state is the physics snapshot (physics::Simulation layout: time, commands, then per body
+/// position, quaternion w-x-y-z, linear and angular velocity; the chassis is body 0) followed
+/// by one word of StateFlag bits. Distance, bounds, sampling and the KPIECE projection use the
+/// chassis position only: the rest of the state is what the simulation needs to continue.
+class PhysicsStateSpace : public ompl::base::RealVectorStateSpace {
+ public:
+  /// @brief A space for snapshots of `snapshot_size` doubles; `bounds` limits the chassis
+  /// position, `ground_offset` is the height of base_link above the ground contact point.
+  PhysicsStateSpace(std::size_t snapshot_size, const Eigen::AlignedBox3d& bounds,
+                    double ground_offset);
+
+  /// @brief Euclidean distance between chassis positions.
+  double distance(const ompl::base::State* a, const ompl::base::State* b) const override;
+  /// @brief Chassis position within the bounds.
+  bool satisfiesBounds(const ompl::base::State* state) const override;
+  /// @brief Physical states are never altered to fit bounds.
+  void enforceBounds(ompl::base::State*) const override {}
+  /// @brief Samples chassis positions in the bounds (RRT/SST targets).
+  ompl::base::StateSamplerPtr allocDefaultStateSampler() const override;
+  /// @brief The chassis-position projection with 0.25 m cells.
+  void registerProjections() override;
+
+  /// @brief Doubles of the physics snapshot at the start of a state.
+  std::size_t snapshotSize() const { return snapshot_size_; }
+  /// @brief The snapshot part of a state.
+  static double* snapshot(ompl::base::State* state);
+  /// @brief The snapshot part of a state.
+  static const double* snapshot(const ompl::base::State* state);
+  /// @brief StateFlag bits of a state.
+  unsigned flags(const ompl::base::State* state) const;
+  /// @brief Stores StateFlag bits in a state.
+  void setFlags(ompl::base::State* state, unsigned flags) const;
+
+  /// @brief Chassis pose of a state.
+  Eigen::Isometry3d chassisPose(const ompl::base::State* state) const;
+  /// @brief Chassis position of a state.
+  Eigen::Vector3d chassisPosition(const ompl::base::State* state) const;
+  /// @brief The ground contact point under the chassis (where the heuristic is queried and
+  /// the goal is measured).
+  Eigen::Vector3d contactPoint(const ompl::base::State* state) const;
+  /// @brief Chassis position bounds.
+  const Eigen::AlignedBox3d& chassisBounds() const { return bounds_; }
+
+  /// @brief Offset of the chassis position in a snapshot.
+  static constexpr std::size_t kChassisPosition = 3;
+  /// @brief Offset of the chassis quaternion (w, x, y, z) in a snapshot.
+  static constexpr std::size_t kChassisQuaternion = 6;
+
+ private:
+  std::size_t snapshot_size_;
+  Eigen::AlignedBox3d bounds_;
+  double ground_offset_;
+};
+
+}  // namespace tracked_planner::planning

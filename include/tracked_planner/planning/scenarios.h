@@ -1,0 +1,35 @@
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+#include <octomap/OcTree.h>
+
+namespace tracked_planner::planning {
+
+/// @brief A planning problem of the scenario suite shared by tests and benchmarks.
+struct Scenario {
+  std::string name;         ///< flat-far, step, stairs, ramp-to-platform, rubble, two-level
+  std::string map;          ///< builtin world spec (with `builtin:`)
+  double resolution = 0.05;
+  Eigen::Vector4d start = Eigen::Vector4d::Zero();  ///< x, y, ground z, yaw
+  Eigen::Vector3d goal = Eigen::Vector3d::Zero();   ///< ground contact point
+  double goal_radius = 0.5;
+};
+
+/// @brief A scenario with its map generated.
+struct LoadedScenario {
+  Scenario scenario;
+  std::shared_ptr<octomap::OcTree> map;
+};
+
+/// @brief Names of the suite, in order.
+std::vector<std::string> scenarioNames();
+
+/// @brief Generates the map of a scenario by name (goal z taken from the world's surface);
+/// throws Error(kInvalidInput) for an unknown name.
+LoadedScenario loadScenario(const std::string& name);
+
+}  // namespace tracked_planner::planning

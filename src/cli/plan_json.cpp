@@ -1,0 +1,70 @@
+#include "cli/plan_json.h"
+
+#include <cmath>
+
+#include "tracked_planner/physics/vehicle_model.h"
+
+namespace tracked_planner::cli {
+namespace {
+
+// JSON has no NaN or infinity: unknown or unreachable values become null.
+nlohmann::json number(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(); }
+
+}  // namespace
+
+nlohmann::json toJson(const planning::PlanResult& r) {
+  nlohmann::json path = nlohmann::json::array();
+  for (const auto& p : r.path) {
+    const Eigen::Quaterniond q(p.pose.rotation());
+    const Eigen::Vector3d t = p.pose.translation();
+    path.push_back({{"t", p.t}, {"x", t.x()}, {"y", t.y()}, {"z", t.z()}, {"qx", q.x()},
+                    {"qy", q.y()}, {"qz", q.z()}, {"qw", q.w()}, {"left", p.left},
+                    {"right", p.right}, {"duration", p.duration}});
+  }
+  const auto& s = r.settings;
+  return {{"status", toString(r.status)},
+          {"message", r.message},
+          {"planning_time_s", r.planning_time_s},
+          {"propagations", r.propagations},
+          {"expansions", r.expansions},
+          {"tree_states", r.tree_states},
+          {"goal_distance_m", number(r.goal_distance_m)},
+          {"path", path},
+          {"path_duration_s", r.path.empty() ? 0.0 : r.path.back().t},
+          {"seed", r.seed},
+          {"validated", r.validated},
+          {"validation_goal_distance_m", number(r.validation_goal_distance_m)},
+          {"goal", {r.goal.x(), r.goal.y(), r.goal.z()}},
+          {"h_start", number(r.h_start)},
+          {"simulated_time_s", r.simulated_time_s},
+          {"settings",
+           {{"planner", s.planner},
+            {"controls_per_step", s.controls_per_step},
+            {"use_heuristic", s.use_heuristic},
+            {"model", physics::toString(s.model)},
+            {"time_limit", s.time_limit},
+            {"goal_radius", s.goal_radius},
+            {"workers", s.workers}}}};
+}
+
+nlohmann::json plotData(const planning::PlanResult& r) {
+  nlohmann::json motions = nlohmann::json::array();
+  for (const auto& m : r.motions) {
+    motions.push_back({m.from.x(), m.from.y(), m.from.z(), m.to.x(), m.to.y(), m.to.z()});
+  }
+  nlohmann::json trajectory = nlohmann::json::array();
+  for (const auto& pose : r.trajectory) {
+    const Eigen::Vector3d t = pose.translation();
+    trajectory.push_back({t.x(), t.y(), t.z()});
+  }
+  nlohmann::json path = nlohmann::json::array();
+  for (const auto& p : r.path) {
+    const Eigen::Vector3d t = p.pose.translation();
+    path.push_back({t.x(), t.y(), t.z()});
+  }
+  return {{"motions", motions}, {"trajectory", trajectory}, {"path", path},
+          {"goal", {r.goal.x(), r.goal.y(), r.goal.z()}}, {"radius", r.settings.goal_radius},
+          {"status", toString(r.status)}, {"validated", r.validated}};
+}
+
+}  // namespace tracked_planner::cli

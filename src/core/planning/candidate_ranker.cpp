@@ -1,0 +1,72 @@
+#include "tracked_planner/planning/candidate_ranker.h"
+
+#include <cmath>
+
+namespace tracked_planner::planning {
+
+CandidateRanker::CandidateRanker(const ompl::control::SpaceInformation* si,
+                                 const PhysicsStateSpace* space,
+                                 std::shared_ptr<const traversability::Heuristic> heuristic,
+                                 int k, std::shared_ptr<WorkerPool> workers,
+                                 std::shared_ptr<SearchStats> stats)
+    : si_(si),
+      space_(space),
+      heuristic_(std::move(heuristic)),
+      workers_(std::move(workers)),
+      stats_(std::move(stats)),
+      sampler_(si->getControlSpace()->allocDefaultControlSampler()),
+      durations_(static_cast<std::size_t>(k)),
+      valid_steps_(static_cast<std::size_t>(k)),
+      scores_(static_cast<std::size_t>(k)) {
+  for (int i = 0; i < k; ++i) {
+    controls_.push_back(si_->allocControl());
+    results_.push_back(si_->allocState());
+  }
+}
+
+CandidateRanker::~CandidateRanker() {
+  for (auto* c : controls_) si_->freeControl(c);
+  for (auto* s : results_) si_->freeState(s);
+}
+
+CandidateRanker::Choice CandidateRanker::choose(const ompl::base::State* source,
+                                 ompl::control::Control* control, ompl::base::State* dest) {
+  const std::size_t k = controls_.size();
+  const unsigned min_steps = si_->getMinControlDuration();
+  const unsigned max_steps = si_->getMaxControlDuration();
+  for (std::size_t i = 0; i < k; ++i) {
+    sampler_->sample(controls_[i]);
+    durations_[i] = static_cast<unsigned>(rng_.uniformInt(static_cast<int>(min_steps),
+                                                          static_cast<int>(max_steps)));
+  }
+  workers_->parallelFor(k, [&](std::size_t i) {
+    valid_steps_[i] = si_->propagateWhileValid(source, controls_[i],
+                                               static_cast<int>(durations_[i]), results_[i]);
+    scores_[i] = valid_steps_[i] >= min_steps ? heuristic_->h(space_->contactPoint(results_[i]))
+                                              : std::numeric_limits<double>::quiet_NaN();
+  });
+  ++stats_->expansions;
+
+  // Lowest finite h wins; then any candidate that lasted long enough; ties keep the first.
+  std::size_t best = k;
+  for (std::size_t i = 0; i < k; ++i) {
+    if (valid_steps_[i] < min_steps) continue;
+    if (best == k) {
+      best = i;
+      continue;
+    }
+    const double s = scores_[i];
+    const double b = scores_[best];
+    if (std::isfinite(s) && (!std::isfinite(b) || s < b)) best = i;
+  }
+  if (best == k) return {};
+  si_->copyControl(control, controls_[best]);
+  if (dest != nullptr) si_->copyState(dest, results_[best]);
+  const double h = scores_[best];
+  double seen = stats_->best_h.load();
+  while (std::isfinite(h) && h < seen && !stats_->best_h.compare_exchange_weak(seen, h)) {
+  }
+  return {durations_[best], valid_steps_[best]};
+}
+
+}  // namespace tracked_planner::planning

@@ -1,0 +1,283 @@
+#include "tracked_planner/planning/tracked_planner.h"
+
+#include <chrono>
+#include <cmath>
+
+#include <ompl/base/PlannerData.h>
+#include <ompl/base/ProblemDefinition.h>
+#include <ompl/base/goals/GoalRegion.h>
+#include <ompl/control/PathControl.h>
+#include <ompl/control/SimpleDirectedControlSampler.h>
+#include <ompl/control/SpaceInformation.h>
+#include <ompl/control/spaces/RealVectorControlSpace.h>
+#include <ompl/util/Console.h>
+#include <ompl/util/RandomNumbers.h>
+
+#include "tracked_planner/physics/simulation.h"
+#include "tracked_planner/planning/candidate_ranker.h"
+#include "tracked_planner/planning/heuristic_samplers.h"
+#include "tracked_planner/planning/physics_propagator.h"
+#include "tracked_planner/planning/physics_state_space.h"
+#include "tracked_planner/planning/physics_validity_checker.h"
+#include "tracked_planner/planning/plan_validation.h"
+#include "tracked_planner/planning/planner_factory.h"
+
+namespace tracked_planner::planning {
+namespace ob = ompl::base;
+namespace oc = ompl::control;
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double secondsSince(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+// Reached when the ground contact point under the chassis is within the radius of the goal.
+class ContactGoal : public ob::GoalRegion {
+ public:
+  ContactGoal(const ob::SpaceInformationPtr& si, const PhysicsStateSpace* space,
+              const Eigen::Vector3d& goal, double radius)
+      : ob::GoalRegion(si), space_(space), goal_(goal) {
+    setThreshold(radius);
+  }
+  double distanceGoal(const ob::State* state) const override {
+    return (space_->contactPoint(state) - goal_).norm();
+  }
+
+ private:
+  const PhysicsStateSpace* space_;
+  Eigen::Vector3d goal_;
+};
+
+// Chassis position bounds: the map's x/y extent plus a margin, generous in z.
+Eigen::AlignedBox3d chassisBounds(const octomap::OcTree& map, double margin) {
+  double x0, y0, z0, x1, y1, z1;
+  map.getMetricMin(x0, y0, z0);
+  map.getMetricMax(x1, y1, z1);
+  return Eigen::AlignedBox3d(Eigen::Vector3d(x0 - margin, y0 - margin, z0 - 1.0),
+                             Eigen::Vector3d(x1 + margin, y1 + margin, z1 + 2.0));
+}
+
+void requireFinite(const Eigen::VectorXd& v, Status status, const std::string& what) {
+  if (!v.allFinite()) throw Error(status, what + " is not finite");
+}
+
+}  // namespace
+
+TrackedPlanner::TrackedPlanner(std::shared_ptr<const octomap::OcTree> map,
+                               physics::RobotConfig robot,
+                               traversability::TraversabilitySettings traversability)
+    : map_(std::move(map)), robot_(std::move(robot)), traversability_(std::move(traversability)) {
+  if (!map_) throw Error(Status::kInvalidInput, "no map");
+}
+
+std::shared_ptr<const traversability::TraversabilityGraph> TrackedPlanner::graph() {
+  std::lock_guard<std::mutex> lock(graph_mutex_);
+  if (!graph_) graph_ = traversability::TraversabilityGraph::build(*map_, traversability_);
+  return graph_;
+}
+
+PlanResult TrackedPlanner::plan(const PlanRequest& request, const PlanCallbacks& callbacks) {
+  try {
+    return planOrThrow(request, callbacks);
+  } catch (const Error& e) {
+    PlanResult result;
+    result.status = e.status();
+    result.message = e.what();
+    result.seed = request.settings.seed;
+    result.settings = request.settings;
+    return result;
+  } catch (const std::exception& e) {
+    PlanResult result;
+    result.status = Status::kError;
+    result.message = std::string("internal error: ") + e.what();
+    result.seed = request.settings.seed;
+    result.settings = request.settings;
+    return result;
+  }
+}
+
+PlanResult TrackedPlanner::planOrThrow(const PlanRequest& request,
+                                       const PlanCallbacks& callbacks) {
+  const PlannerSettings& s = request.settings;
+  validate(s);
+  requireFinite(request.start, Status::kInvalidStart, "start");
+  requireFinite(request.goal, Status::kInvalidGoal, "goal");
+  PlanResult result;
+  result.seed = s.seed;
+  result.settings = s;
+
+  // Every RNG OMPL creates from here on derives from this seed: same seed, same plan.
+  // (OMPL complains when seeds were drawn before, but reseeds all the same: silenced.)
+  ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
+  ompl::RNG::setSeed(s.seed == 0 ? 1 : s.seed);
+  ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+
+  auto heuristic = std::make_shared<const traversability::Heuristic>(graph(), request.goal,
+                                                                     s.goal_radius);
+  result.goal = heuristic->goal();
+
+  auto make_sim = [this, model = s.model] {
+    return std::make_unique<physics::Simulation>(map_, robot_.vehicle, model, robot_.world);
+  };
+  physics::Simulation start_sim(map_, robot_.vehicle, s.model, robot_.world);
+  start_sim.placeRobot(request.start[0], request.start[1], request.start[2], request.start[3]);
+  const double ground_offset = robot_.vehicle.groundOffset();
+  result.h_start = heuristic->h(contactPointOf(start_sim.chassisPose(), ground_offset));
+  if (result.h_start == std::numeric_limits<double>::infinity()) {
+    throw Error(Status::kUnreachableGoal,
+                "the goal cannot be reached from the start on the terrain graph");
+  }
+
+  // --- OMPL problem over the physical state ---
+  auto space = std::make_shared<PhysicsStateSpace>(start_sim.snapshotSize(),
+                                                   chassisBounds(*map_, s.map_margin),
+                                                   ground_offset);
+  auto cspace = std::make_shared<oc::RealVectorControlSpace>(space, 2);
+  {
+    ob::RealVectorBounds b(2);
+    b.setLow(-robot_.vehicle.track.max_speed);
+    b.setHigh(robot_.vehicle.track.max_speed);
+    cspace->setBounds(b);
+  }
+  auto si = std::make_shared<oc::SpaceInformation>(space, cspace);
+  auto pool = std::make_shared<SimulationPool>(make_sim);
+  auto propagator = std::make_shared<PhysicsPropagator>(si.get(), space.get(), pool);
+  si->setStatePropagator(propagator);
+  ValidityLimits limits;
+  limits.max_roll = s.max_roll_deg * M_PI / 180.0;
+  limits.max_pitch = s.max_pitch_deg * M_PI / 180.0;
+  limits.reject_chassis_contact = s.reject_chassis_contact;
+  auto checker = std::make_shared<PhysicsValidityChecker>(si.get(), space.get(), limits);
+  si->setStateValidityChecker(checker);
+  si->setPropagationStepSize(s.propagation_step);
+  si->setMinMaxControlDuration(static_cast<unsigned>(s.min_control_steps),
+                               static_cast<unsigned>(s.max_control_steps));
+
+  auto stats = std::make_shared<SearchStats>();
+  // Declared after `si` and before the planner, so it outlives the samplers that borrow it
+  // and is gone before the space it allocated from.
+  std::unique_ptr<CandidateRanker> ranker;
+  if (s.use_heuristic) {
+    auto workers = std::make_shared<WorkerPool>(s.workers);
+    ranker = std::make_unique<CandidateRanker>(si.get(), space.get(), heuristic,
+                                               s.controls_per_step, workers, stats);
+    cspace->setControlSamplerAllocator([r = ranker.get()](const oc::ControlSpace* cs) {
+      return std::make_shared<HeuristicControlSampler>(cs, r);
+    });
+    si->setDirectedControlSamplerAllocator([r = ranker.get()](const oc::SpaceInformation* info) {
+      return std::make_shared<HeuristicDirectedControlSampler>(info, r);
+    });
+  } else {
+    si->setDirectedControlSamplerAllocator([k = s.controls_per_step](const oc::SpaceInformation* info) {
+      return std::make_shared<oc::SimpleDirectedControlSampler>(info, static_cast<unsigned>(k));
+    });
+  }
+  si->setup();
+
+  ob::ScopedState<> start(space);
+  start_sim.snapshot(PhysicsStateSpace::snapshot(start.get()));
+  space->setFlags(start.get(), PhysicsPropagator::flagsOf(start_sim, physics::HealthLimits()));
+  if (const std::string why = checker->whyInvalid(start.get()); !why.empty()) {
+    throw Error(Status::kInvalidStart, "start state is invalid: " + why);
+  }
+  auto pdef = std::make_shared<ob::ProblemDefinition>(si);
+  pdef->addStartState(start);
+  auto goal = std::make_shared<ContactGoal>(si, space.get(), heuristic->goal(), s.goal_radius);
+  pdef->setGoal(goal);
+  ob::PlannerPtr planner = makePlanner(s.planner, si, s.planner_params);
+  planner->setProblemDefinition(pdef);
+  planner->setup();
+
+  // --- Search ---
+  const auto t0 = Clock::now();
+  auto last_report = t0;
+  bool cancelled = false;
+  bool capped = false;
+  const std::size_t max_expansions = s.max_tree_states /
+      (s.planner == "rrt" || s.planner == "sst" ? 1 : static_cast<std::size_t>(s.max_control_steps));
+  const ob::PlannerTerminationCondition ptc([&] {
+    const auto now = Clock::now();
+    if (callbacks.progress && now - last_report >= std::chrono::seconds(1)) {
+      last_report = now;
+      callbacks.progress({secondsSince(t0), stats->expansions.load(), propagator->propagations(),
+                          stats->best_h.load()});
+    }
+    if (callbacks.cancel != nullptr && callbacks.cancel->load()) cancelled = true;
+    const std::size_t expansions =
+        s.use_heuristic ? stats->expansions.load() : propagator->propagations() / s.max_control_steps;
+    if (expansions >= max_expansions) capped = true;
+    return cancelled || capped || secondsSince(t0) >= s.time_limit;
+  });
+  const ob::PlannerStatus status = planner->solve(ptc);
+  result.planning_time_s = secondsSince(t0);
+  result.propagations = propagator->propagations();
+  result.expansions = stats->expansions.load();
+  result.simulated_time_s = static_cast<double>(propagator->physicsSteps()) * start_sim.stepTime();
+
+  ob::PlannerData data(si);
+  planner->getPlannerData(data);
+  result.tree_states = data.numVertices();
+  if (callbacks.record_motions) {
+    std::vector<unsigned> children;
+    for (unsigned i = 0; i < data.numVertices(); ++i) {
+      const ob::State* from = data.getVertex(i).getState();
+      data.getEdges(i, children);
+      for (unsigned j : children) {
+        const ob::State* to = data.getVertex(j).getState();
+        result.motions.push_back({space->chassisPosition(from), space->chassisPosition(to),
+                                  heuristic->h(space->contactPoint(to))});
+      }
+    }
+  }
+
+  // --- Result ---
+  const bool exact = status == ob::PlannerStatus::EXACT_SOLUTION;
+  const bool approximate = status == ob::PlannerStatus::APPROXIMATE_SOLUTION;
+  if (exact || approximate) {
+    const auto& path = *pdef->getSolutionPath()->as<oc::PathControl>();
+    double t = 0.0;
+    for (std::size_t i = 0; i < path.getStateCount(); ++i) {
+      PathPoint p;
+      p.t = t;
+      p.pose = space->chassisPose(path.getState(i));
+      if (i < path.getControlCount()) {
+        const double* u = path.getControl(i)->as<oc::RealVectorControlSpace::ControlType>()->values;
+        p.left = u[0];
+        p.right = u[1];
+        p.duration = path.getControlDuration(i);
+      }
+      t += p.duration;
+      result.path.push_back(p);
+    }
+    result.goal_distance_m = goal->distanceGoal(path.getState(path.getStateCount() - 1));
+    const ValidationResult v = validatePlan(map_, robot_, s.model, request.start, result.path,
+                                            heuristic->goal(), s.goal_radius, s.propagation_step);
+    result.validated = v.reached;
+    result.validation_goal_distance_m = v.goal_distance_m;
+    result.trajectory = v.trajectory;
+  }
+  const std::string why_stopped = cancelled ? "cancelled"
+                                  : capped  ? "the tree reached max_tree_states"
+                                            : "time limit reached";
+  if (exact) {
+    result.status = Status::kExactSolution;
+    result.message = "exact solution";
+  } else if (approximate) {
+    result.status = Status::kApproximateSolution;
+    result.message = why_stopped + "; best motion ends " +
+                     std::to_string(result.goal_distance_m) + " m from the goal";
+  } else {
+    result.status = Status::kTimeout;
+    result.message = why_stopped + " without a solution";
+  }
+  if ((exact || approximate) && !result.validated) {
+    result.message += "; re-simulation ends " + std::to_string(result.validation_goal_distance_m) +
+                      " m from the goal";
+  }
+  return result;
+}
+
+}  // namespace tracked_planner::planning

@@ -1,0 +1,112 @@
+#include <gtest/gtest.h>
+
+#include <limits>
+
+#include "planning_test_utils.h"
+#include "tracked_planner/planning/scenarios.h"
+#include "tracked_planner/planning/tracked_planner.h"
+#include "tracked_planner/terrain/builtin_worlds.h"
+
+namespace tracked_planner::planning {
+namespace {
+
+PlanRequest requestFor(const Scenario& s, std::uint32_t seed) {
+  PlanRequest r;
+  r.start = s.start;
+  r.goal = s.goal;
+  r.settings = test::shippedPlannerSettings();
+  r.settings.planner = "kpiece";
+  r.settings.controls_per_step = 8;
+  r.settings.time_limit = 60.0;
+  r.settings.seed = seed;
+  r.settings.goal_radius = s.goal_radius;
+  return r;
+}
+
+void expectSolved(const std::string& name) {
+  const LoadedScenario sc = loadScenario(name);
+  TrackedPlanner planner(sc.map, test::shippedRobot(), test::shippedTraversability());
+  const std::uint32_t seed = 7;
+  const PlanResult a = planner.plan(requestFor(sc.scenario, seed));
+  ASSERT_EQ(a.status, Status::kExactSolution) << name << " seed " << seed << ": " << a.message;
+  EXPECT_TRUE(a.validated) << name << ": re-simulation ends " << a.validation_goal_distance_m
+                           << " m from the goal";
+  EXPECT_LE(a.validation_goal_distance_m, sc.scenario.goal_radius);
+  ASSERT_GE(a.path.size(), 2u);
+  EXPECT_LT((a.path.front().pose.translation() - a.trajectory.front().translation()).norm(), 1e-9);
+  // Same seed, same plan.
+  const PlanResult b = planner.plan(requestFor(sc.scenario, seed));
+  ASSERT_EQ(b.status, Status::kExactSolution) << name;
+  ASSERT_EQ(a.path.size(), b.path.size()) << name;
+  for (std::size_t i = 0; i < a.path.size(); ++i) {
+    EXPECT_EQ(a.path[i].left, b.path[i].left) << name << " state " << i;
+    EXPECT_EQ(a.path[i].right, b.path[i].right) << name << " state " << i;
+    EXPECT_EQ(a.path[i].duration, b.path[i].duration) << name << " state " << i;
+    EXPECT_TRUE(a.path[i].pose.isApprox(b.path[i].pose, 0.0)) << name << " state " << i;
+  }
+}
+
+TEST(TrackedPlanner, FlatFarIsSolvedValidatedAndDeterministic) { expectSolved("flat-far"); }
+
+TEST(TrackedPlanner, StepIsSolvedValidatedAndDeterministic) { expectSolved("step"); }
+
+class BadRequests : public ::testing::Test {
+ protected:
+  LoadedScenario sc = loadScenario("step");
+  TrackedPlanner planner{sc.map, test::shippedRobot(), test::shippedTraversability()};
+
+  PlanResult planWith(void (*mutate)(PlanRequest&)) {
+    PlanRequest r = requestFor(sc.scenario, 1);
+    r.settings.time_limit = 5.0;
+    mutate(r);
+    return planner.plan(r);
+  }
+};
+
+TEST_F(BadRequests, EachGetsItsTypedStatusAndAMessage) {
+  struct Case {
+    const char* what;
+    void (*mutate)(PlanRequest&);
+    Status expected;
+  };
+  const Case cases[] = {
+      {"unknown planner", [](PlanRequest& r) { r.settings.planner = "astar"; }, Status::kInvalidInput},
+      {"k = 0", [](PlanRequest& r) { r.settings.controls_per_step = 0; }, Status::kInvalidInput},
+      {"time limit 0", [](PlanRequest& r) { r.settings.time_limit = 0.0; }, Status::kInvalidInput},
+      {"NaN goal", [](PlanRequest& r) { r.goal.x() = std::nan(""); }, Status::kInvalidGoal},
+      {"NaN start", [](PlanRequest& r) { r.start.y() = std::nan(""); }, Status::kInvalidStart},
+      {"goal in the air", [](PlanRequest& r) { r.goal = Eigen::Vector3d(5.0, 0.0, 3.0); }, Status::kInvalidGoal},
+      {"goal off the map", [](PlanRequest& r) { r.goal = Eigen::Vector3d(50.0, 0.0, 0.0); }, Status::kInvalidGoal},
+      {"start inside the step", [](PlanRequest& r) { r.start = Eigen::Vector4d(3.0, 0.0, -0.1, 0.0); }, Status::kInvalidStart},
+      {"start off the map", [](PlanRequest& r) { r.start = Eigen::Vector4d(40.0, 0.0, 0.0, 0.0); }, Status::kInvalidStart},
+  };
+  for (const auto& c : cases) {
+    const PlanResult r = planWith(c.mutate);
+    EXPECT_EQ(toString(r.status), toString(c.expected)) << c.what << ": " << r.message;
+    EXPECT_FALSE(r.message.empty()) << c.what;
+    EXPECT_TRUE(r.path.empty()) << c.what;
+  }
+}
+
+TEST(TrackedPlanner, IsolatedGoalIsUnreachableAndAGoalInsideItInvalid) {
+  // A 1 m high, 2 x 2 m block: its top is a surface, but no edge leads up to it.
+  auto world = terrain::makeBuiltinWorld("flat", 0.05);
+  for (double x = 4.025; x < 6.0; x += 0.05) {
+    for (double y = -0.975; y < 1.0; y += 0.05) {
+      for (double z = 0.025; z < 1.0; z += 0.05) world.tree->updateNode(x, y, z, true);
+    }
+  }
+  TrackedPlanner planner(world.tree, test::shippedRobot(), test::shippedTraversability());
+  PlanRequest r;
+  r.goal = Eigen::Vector3d(5.0, 0.0, 1.0);
+  r.settings = test::shippedPlannerSettings();
+  const PlanResult result = planner.plan(r);
+  EXPECT_EQ(toString(result.status), "unreachable_goal") << result.message;
+  // Deep inside the block is inside an obstacle.
+  r.goal = Eigen::Vector3d(5.0, 0.0, 0.3);
+  const PlanResult inside = planner.plan(r);
+  EXPECT_EQ(toString(inside.status), "invalid_goal") << inside.message;
+}
+
+}  // namespace
+}  // namespace tracked_planner::planning
