@@ -26,7 +26,7 @@ world:
   gravity: -9.81
   surface_layer: 0.002       # tolerated penetration (m)
   max_correcting_vel: 2.0    # cap on penetration correction (m/s)
-  max_contacts_per_geom: 6   # contacts kept per robot geom against the terrain
+  max_contacts_per_geom: 4   # contacts kept per robot geom against the terrain
   settle_time: 1.0           # settling after placing the robot (s)
   deterministic: true        # serialise steps across threads for bitwise reproducibility
   materials:                 # mu along the track (fdir1), mu2 across

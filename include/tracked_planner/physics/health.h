@@ -23,7 +23,9 @@ struct Health {
 /// @brief Physical bounds used for Health::exploding.
 struct HealthLimits {
   double max_linear_speed = 15.0;   ///< m/s
-  double max_angular_speed = 60.0;  ///< rad/s (wheel spin excluded)
+  /// rad/s, wheels excluded. A link wraps a wheel at v/r (12.5 rad/s at full speed) and whips
+  /// several times faster when struck by rubble; 20x the wrap rate is a body blowing up.
+  double max_angular_speed = 250.0;
 };
 
 }  // namespace tracked_planner::physics

@@ -64,7 +64,7 @@ class OctreeTerrain {
   std::shared_ptr<const octomap::OcTree> tree_;
   dGeomID geom_ = nullptr;
   dGeomID scratch_ = nullptr;
-  int max_contacts_ = 6;
+  int max_contacts_ = 4;
   NormalMode normal_mode_ = NormalMode::kKeepRobotFaces;
   Stats stats_;
   std::unordered_map<std::uint64_t, Eigen::Vector3d> normal_cache_;  // exact: results must not depend on it

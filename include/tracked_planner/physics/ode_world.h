@@ -37,7 +37,12 @@ class OdeWorld {
                   const Eigen::Vector3d* fdir1 = nullptr, double motion1 = 0.0);
 
   /// @brief Advances one fixed step (QuickStep) and empties the step group.
-  void step();
+  ///
+  /// `seed` seeds QuickStep's row shuffling for this step (ODE's global generator, reset under a
+  /// process-wide lock when settings().deterministic): a function of the simulated time makes
+  /// the step reproducible, and varying it between steps keeps one fixed row order from
+  /// biasing every step the same way.
+  void step(unsigned long seed);
 
   /// @brief Contacts created since the last step.
   int pendingContacts() const { return pending_contacts_; }

@@ -19,7 +19,7 @@ struct WorldSettings {
   double gravity = -9.81;      ///< Gravity along world z (m/s^2).
   double surface_layer = 0.002;      ///< Allowed penetration before correction (m).
   double max_correcting_vel = 2.0;   ///< Cap on penetration correction velocity (m/s).
-  int max_contacts_per_geom = 6;     ///< Contacts kept per robot geom against the terrain.
+  int max_contacts_per_geom = 4;     ///< Contacts kept per robot geom against the terrain.
   double settle_time = 1.0;          ///< Time the robot settles after placeRobot (s).
   /// Serialise stepping across threads so ODE's global solver seed can be reset each step:
   /// required for bitwise determinism when several Simulation instances run in parallel.

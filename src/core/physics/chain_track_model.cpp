@@ -140,7 +140,13 @@ void ChainTrackModel::prepareStep() {
     // Forward track speed turns the sprocket about +y (the bottom run moves backwards).
     dJointSetHingeParam(sprocket_[side], dParamVel, speed_[side] / drive_radius_);
   }
-  for (const auto& joint : planar_) joint->addRows(world_.stepGroup(), fps, ws.erp);
+  // Rows of the left and right tracks are interleaved link by link: QuickStep sweeps rows in
+  // creation order, and one track entirely first biases the solution towards it (the robot
+  // then drifts to one side).
+  const int n_links = static_cast<int>(chain_[0].size());
+  for (int i = 0; i < n_links; ++i) {
+    for (int side = 0; side < 2; ++side) planar_[side * n_links + i]->addRows(world_.stepGroup(), fps, ws.erp);
+  }
 
   const int chassis_hits = terrainContacts(chassis_geom_);
   chassis_contact_ = chassis_hits > 0;
@@ -148,15 +154,19 @@ void ChainTrackModel::prepareStep() {
   wheel_contact_ = false;
   ContactMaterial tooth_material = ws.wheel_track;
   tooth_material.mu = tooth_material.mu2 = dInfinity;
-  for (int side = 0; side < 2; ++side) {
-    for (const Wheel& w : wheels_[side]) {
+  for (size_t k = 0; k < wheels_[0].size(); ++k) {
+    for (int side = 0; side < 2; ++side) {
+      const Wheel& w = wheels_[side][k];
       const int n = terrainContacts(w.geom);
       if (n > 0) {
         wheel_contact_ = true;
         addTerrainContacts(n, w.body, ws.default_material, nullptr);
       }
     }
-    for (const Element& e : chain_[side]) {
+  }
+  for (int i = 0; i < n_links; ++i) {
+    for (int side = 0; side < 2; ++side) {
+      const Element& e = chain_[side][i];
       const Eigen::Vector3d along = bodyRotation(e.body).col(0);
       for (dGeomID g : {e.grouser, e.plate}) {
         if (!g) continue;
@@ -173,7 +183,7 @@ void ChainTrackModel::prepareStep() {
         // The sprocket's teeth engage the links: no slip while in contact (unbounded friction);
         // idlers and road wheels roll on the links with ordinary friction.
         const ContactMaterial& m = w.role == WheelRole::kSprocket ? tooth_material : ws.wheel_track;
-        for (int i = 0; i < n; ++i) world_.addContact(contact_buffer_[i], w.body, e.body, m);
+        for (int c = 0; c < n; ++c) world_.addContact(contact_buffer_[c], w.body, e.body, m);
       }
     }
   }

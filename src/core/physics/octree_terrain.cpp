@@ -141,6 +141,7 @@ int OctreeTerrain::collide(dGeomID other, int max_contacts, dContactGeom* contac
   // Face normals of a box geom: a contact along one of them is the robot's flat face touching
   // a voxel edge, whose true normal is the robot face's, not the voxel's.
   const bool box_other = dGeomGetClass(other) == dBoxClass;
+  const Eigen::Vector3d world_axes[3] = {Eigen::Vector3d::UnitX(), Eigen::Vector3d::UnitY(), Eigen::Vector3d::UnitZ()};
   Eigen::Vector3d axes[3];
   if (box_other) {
     const dReal* r = dGeomGetRotation(other);
@@ -164,7 +165,11 @@ int OctreeTerrain::collide(dGeomID other, int max_contacts, dContactGeom* contac
       dContactGeom g = tmp[i];
       // ODE's normal points into the first geom (the leaf); its outward face normal is -normal.
       const Eigen::Vector3d face(-g.normal[0], -g.normal[1], -g.normal[2]);
-      const bool robot_face = normal_mode_ == NormalMode::kKeepRobotFaces && box_other && alignedWithAny(face, axes);
+      // A normal along a world axis is a voxel face's, unless it is also a face of the robot box
+      // (flat ground); any other normal comes from the robot's shape (a cylinder, a box face on a
+      // voxel edge) and is the true one there.
+      const bool robot_face = normal_mode_ == NormalMode::kKeepRobotFaces &&
+                              (!alignedWithAny(face, world_axes) || (box_other && alignedWithAny(face, axes)));
       if (surface.squaredNorm() > 0.0) {
         const double agree = surface.dot(face);
         if (agree <= 0.05) continue;  // a face inside the solid or against the surface: drop

@@ -53,10 +53,10 @@ void OdeWorld::addContact(const dContactGeom& geom, dBodyID b1, dBodyID b2, cons
   ++pending_contacts_;
 }
 
-void OdeWorld::step() {
+void OdeWorld::step(unsigned long seed) {
   if (settings_.deterministic) {
     std::lock_guard<std::mutex> lock(odeStepMutex());
-    dRandSetSeed(0);
+    dRandSetSeed(seed);
     dWorldQuickStep(world_, settings_.step);
   } else {
     dWorldQuickStep(world_, settings_.step);

@@ -193,7 +193,7 @@ void canonicaliseOrientation(dBodyID body) {
 
 void Simulation::step() {
   vehicle_model_->prepareStep();
-  world_->step();
+  world_->step(static_cast<unsigned long>(std::llround(time_ / settings_.step)));
   for (dBodyID body : vehicle_model_->bodies()) canonicaliseOrientation(body);
   time_ += settings_.step;
 }
