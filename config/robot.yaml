@@ -13,6 +13,7 @@ track:
   track_body_mass: 2.0       # side frame carrying the wheels (kg)
   max_speed: 1.0             # motor speed limit (m/s)
   max_torque: 60.0           # sprocket motor torque limit (N m)
+  max_acceleration: 2.0      # drive controller ramp of the track speed (m/s^2); 0 = none
   max_backbend: 0.15         # largest backward bend between two links (rad)
   tension: 600.0             # chain pretension from the idler's tensioner spring (N)
   tensioner_stiffness: 5.0e4 # tensioner spring (N/m)
@@ -29,6 +30,7 @@ world:
   max_contacts_per_geom: 4   # contacts kept per robot geom against the terrain
   settle_time: 1.0           # settling after placing the robot (s)
   deterministic: true        # serialise steps across threads for bitwise reproducibility
+  belt_slip: 3.5e-3          # surface model: longitudinal belt slip (m/s per N), matched to the chain
   materials:                 # mu along the track (fdir1), mu2 across
     track_terrain: {mu: 0.8, mu2: 0.6, soft_erp: 0.8, soft_cfm: 1.0e-5}
     wheel_track: {mu: 1.2, mu2: 1.2, soft_erp: 0.8, soft_cfm: 1.0e-6}

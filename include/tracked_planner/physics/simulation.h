@@ -20,7 +20,8 @@ class OctreeTerrain;
 ///
 /// Cheap enough to build one per planner thread (the octree is shared, never copied); used by
 /// one thread at a time. Snapshots are flat arrays of snapshotSize() doubles:
-/// [time, left command, right command, then per body: position(3), quaternion w,x,y,z (4),
+/// [time, left command, right command, left and right drive setpoints (after the acceleration
+/// ramp), then per body: position(3), quaternion w,x,y,z (4),
 /// linear velocity(3), angular velocity(3)]. restore() + step() is a pure function of the
 /// snapshot and the control, bitwise, in this or any freshly built Simulation with the same
 /// map, parameters, model and settings.

@@ -17,7 +17,7 @@ class SurfaceTrackModel : public VehicleModel {
   SurfaceTrackModel(OdeWorld& world, OctreeTerrain& terrain, const VehicleParams& params);
 
   void prepareStep() override;
-  double achievedTrackSpeed(int side) const override { return speed_[side]; }
+  double achievedTrackSpeed(int side) const override { return setpoint_[side]; }
 
  private:
   TrackPath path_;

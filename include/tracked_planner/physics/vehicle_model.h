@@ -38,6 +38,13 @@ class VehicleModel {
   }
   /// @brief Commanded left (0) / right (1) track speed.
   double trackSpeed(int side) const { return speed_[side]; }
+  /// @brief Drive setpoint (the command after the acceleration ramp) of one side.
+  double setpoint(int side) const { return setpoint_[side]; }
+  /// @brief Restores the drive setpoints (snapshot state).
+  void setSetpoints(double left, double right) {
+    setpoint_[0] = left;
+    setpoint_[1] = right;
+  }
   /// @brief Collides, creates this step's contacts and constraint rows, sets motors.
   virtual void prepareStep() = 0;
   /// @brief Track surface speed actually achieved (m/s) for side 0 (left) / 1 (right).
@@ -98,7 +105,11 @@ class VehicleModel {
   std::vector<dBodyID> bodies_;
   std::vector<Eigen::Isometry3d> rest_;
   std::vector<dGeomID> geoms_;
+  /// @brief Moves the drive setpoints towards the commands by at most max_acceleration * dt.
+  void rampSetpoints();
+
   double speed_[2] = {0.0, 0.0};
+  double setpoint_[2] = {0.0, 0.0};
   bool chassis_contact_ = false;
   bool wheel_contact_ = false;
   std::vector<dContactGeom> contact_buffer_;

@@ -29,6 +29,7 @@ struct TrackParams {
   double track_body_mass = 2.0;    ///< Mass of the side frame carrying the wheels (kg).
   double max_speed = 1.0;          ///< Motor speed limit (m/s); commands are clamped to it.
   double max_torque = 60.0;        ///< Sprocket motor torque limit (N m).
+  double max_acceleration = 2.0;   ///< Drive controller ramp of the track speed (m/s^2); 0 = none.
   double max_backbend = 0.15;      ///< Largest backward bend between two links (rad).
   double tension = 600.0;          ///< Chain pretension set by the idler's tensioner spring (N).
   double tensioner_stiffness = 5e4;  ///< Tensioner spring along the idler's travel (N/m).

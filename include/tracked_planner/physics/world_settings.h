@@ -8,6 +8,7 @@ struct ContactMaterial {
   double mu2 = 0.8;       ///< Friction along the second direction (across the track).
   double soft_erp = 0.2;  ///< Penetration correction per step (fraction).
   double soft_cfm = 1e-5; ///< Contact softness (m/N, scaled by ODE per step).
+  double slip1 = 0.0;     ///< Force-dependent slip along the first direction (m/s per N).
 };
 
 /// @brief ODE world parameters: fixed step, solver and contact materials.
@@ -30,6 +31,10 @@ struct WorldSettings {
   ContactMaterial wheel_track{1.2, 1.2, 0.8, 1e-6};
   /// Chassis against the terrain.
   ContactMaterial chassis_terrain{0.5, 0.5, 0.2, 1e-5};
+  /// Surface model: longitudinal force-dependent slip of the belt (m/s per N), calibrated so
+  /// that its skid-steer turns match the chain model on flat ground (the chain's links and
+  /// grousers slip under the turning moment; a rigid belt with motion contacts would not).
+  double belt_slip = 3.5e-3;
   /// Everything else (e.g. wheel rims touching the terrain).
   ContactMaterial default_material{0.6, 0.6, 0.2, 1e-5};
 };

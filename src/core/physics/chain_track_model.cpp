@@ -136,9 +136,10 @@ ChainTrackModel::ChainTrackModel(OdeWorld& world, OctreeTerrain& terrain, const 
 void ChainTrackModel::prepareStep() {
   const WorldSettings& ws = world_.settings();
   const double fps = 1.0 / ws.step;
+  rampSetpoints();
   for (int side = 0; side < 2; ++side) {
     // Forward track speed turns the sprocket about +y (the bottom run moves backwards).
-    dJointSetHingeParam(sprocket_[side], dParamVel, speed_[side] / drive_radius_);
+    dJointSetHingeParam(sprocket_[side], dParamVel, setpoint_[side] / drive_radius_);
   }
   // Rows of the left and right tracks are interleaved link by link: QuickStep sweeps rows in
   // creation order, and one track entirely first biases the solution towards it (the robot

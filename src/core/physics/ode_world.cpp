@@ -43,6 +43,10 @@ void OdeWorld::addContact(const dContactGeom& geom, dBodyID b1, dBodyID b2, cons
     contact.fdir1[0] = fdir1->x();
     contact.fdir1[1] = fdir1->y();
     contact.fdir1[2] = fdir1->z();
+    if (material.slip1 > 0.0) {
+      contact.surface.mode |= dContactSlip1;
+      contact.surface.slip1 = material.slip1;
+    }
     if (motion1 != 0.0) {
       contact.surface.mode |= dContactMotion1;
       contact.surface.motion1 = motion1;

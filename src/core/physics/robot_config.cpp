@@ -55,6 +55,7 @@ void readMaterial(const YAML::Node& node, const std::string& where, ContactMater
   r.get("mu2", &m->mu2);
   r.get("soft_erp", &m->soft_erp);
   r.get("soft_cfm", &m->soft_cfm);
+  r.get("slip1", &m->slip1);
   r.finish();
 }
 
@@ -157,6 +158,7 @@ RobotConfig loadRobotConfig(const std::string& yaml_path, const std::string& urd
     t.get("track_body_mass", &p.track_body_mass);
     t.get("max_speed", &p.max_speed);
     t.get("max_torque", &p.max_torque);
+    t.get("max_acceleration", &p.max_acceleration);
     t.get("max_backbend", &p.max_backbend);
     t.get("tension", &p.tension);
     t.get("tensioner_stiffness", &p.tensioner_stiffness);
@@ -176,6 +178,7 @@ RobotConfig loadRobotConfig(const std::string& yaml_path, const std::string& urd
     w.get("max_contacts_per_geom", &s.max_contacts_per_geom);
     w.get("settle_time", &s.settle_time);
     w.get("deterministic", &s.deterministic);
+    w.get("belt_slip", &s.belt_slip);
     Reader m(w.child("materials"), "world.materials");
     readMaterial(m.child("track_terrain"), "world.materials.track_terrain", &s.track_terrain);
     readMaterial(m.child("wheel_track"), "world.materials.wheel_track", &s.wheel_track);

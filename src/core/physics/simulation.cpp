@@ -13,7 +13,7 @@
 namespace tracked_planner::physics {
 namespace {
 
-constexpr size_t kHeader = 3;
+constexpr size_t kHeader = 5;
 constexpr size_t kPerBody = 13;
 
 [[noreturn]] void invalidStart(const std::string& what) { throw Error(Status::kInvalidStart, what); }
@@ -78,6 +78,7 @@ void Simulation::placeRobot(double x, double y, double ground_z, double yaw) {
   base.translation() = Eigen::Vector3d(x, y, ground_z + vehicle_.groundOffset() + 0.005);
   setBaseline(base);
   vehicle_model_->setTrackSpeeds(0.0, 0.0);
+  vehicle_model_->setSetpoints(0.0, 0.0);
   // Inside the terrain: any robot geom penetrating a voxel deeper than a couple of centimetres.
   std::vector<dContactGeom> contacts(16);
   for (dGeomID g : vehicle_model_->geoms()) {
@@ -112,6 +113,8 @@ void Simulation::snapshot(double* out) const {
   out[0] = time_;
   out[1] = vehicle_model_->trackSpeed(0);
   out[2] = vehicle_model_->trackSpeed(1);
+  out[3] = vehicle_model_->setpoint(0);
+  out[4] = vehicle_model_->setpoint(1);
   double* p = out + kHeader;
   for (dBodyID b : vehicle_model_->bodies()) {
     const dReal* pos = dBodyGetPosition(b);
@@ -129,6 +132,7 @@ void Simulation::snapshot(double* out) const {
 void Simulation::restore(const double* state) {
   time_ = state[0];
   vehicle_model_->setTrackSpeeds(state[1], state[2]);
+  vehicle_model_->setSetpoints(state[3], state[4]);
   const double* p = state + kHeader;
   for (dBodyID b : vehicle_model_->bodies()) {
     dBodySetPosition(b, p[0], p[1], p[2]);

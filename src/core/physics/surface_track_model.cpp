@@ -61,6 +61,9 @@ SurfaceTrackModel::SurfaceTrackModel(OdeWorld& world, OctreeTerrain& terrain, co
 
 void SurfaceTrackModel::prepareStep() {
   const WorldSettings& ws = world_.settings();
+  rampSetpoints();
+  ContactMaterial belt = ws.track_terrain;
+  belt.slip1 = ws.belt_slip;
   const int chassis_hits = terrainContacts(chassis_geom_);
   chassis_contact_ = chassis_hits > 0;
   addTerrainContacts(chassis_hits, chassis_, ws.chassis_terrain, nullptr);
@@ -81,9 +84,9 @@ void SurfaceTrackModel::prepareStep() {
         const double len = t.norm();
         if (len > 1e-3) {
           t /= len;
-          world_.addContact(c, frame_[side], nullptr, ws.track_terrain, &t, speed_[side] * tangent.dot(t));
+          world_.addContact(c, frame_[side], nullptr, belt, &t, setpoint_[side] * tangent.dot(t));
         } else {
-          world_.addContact(c, frame_[side], nullptr, ws.track_terrain);
+          world_.addContact(c, frame_[side], nullptr, belt);
         }
       }
     }

@@ -1,5 +1,7 @@
 #include "tracked_planner/physics/vehicle_model.h"
 
+#include <algorithm>
+
 #include "tracked_planner/common/status.h"
 
 namespace tracked_planner::physics {
@@ -99,6 +101,18 @@ void VehicleModel::buildChassisAndFrames(double frame_mass, bool merge_frames) {
     dJointID fixed = dJointCreateFixed(world_.world(), nullptr);
     dJointAttach(fixed, frame_[side], chassis_);
     dJointSetFixed(fixed);
+  }
+}
+
+void VehicleModel::rampSetpoints() {
+  const double a = params_.track.max_acceleration;
+  for (int side = 0; side < 2; ++side) {
+    if (a <= 0.0) {
+      setpoint_[side] = speed_[side];
+      continue;
+    }
+    const double dv = a * world_.settings().step;
+    setpoint_[side] = std::clamp(speed_[side], setpoint_[side] - dv, setpoint_[side] + dv);
   }
 }
 

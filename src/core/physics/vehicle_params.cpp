@@ -73,6 +73,7 @@ void validateVehicleParams(const VehicleParams& p) {
   requirePositive(t.max_speed, "track max_speed");
   requirePositive(t.max_torque, "track max_torque");
   if (!std::isfinite(t.tension) || t.tension < 0.0) fail("track tension must be >= 0");
+  if (!std::isfinite(t.max_acceleration) || t.max_acceleration < 0.0) fail("track max_acceleration must be >= 0");
   if (!std::isfinite(t.max_backbend) || t.max_backbend < 0.0 || t.max_backbend > 1.5) {
     fail("track max_backbend must be in [0, 1.5] rad");
   }

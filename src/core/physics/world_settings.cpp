@@ -17,6 +17,7 @@ void checkMaterial(const ContactMaterial& m, const std::string& name) {
   check(std::isfinite(m.mu2) && m.mu2 >= 0.0, name + ".mu2 must be >= 0");
   check(std::isfinite(m.soft_erp) && m.soft_erp > 0.0 && m.soft_erp <= 1.0, name + ".soft_erp must be in (0, 1]");
   check(std::isfinite(m.soft_cfm) && m.soft_cfm >= 0.0, name + ".soft_cfm must be >= 0");
+  check(std::isfinite(m.slip1) && m.slip1 >= 0.0, name + ".slip1 must be >= 0");
 }
 
 }  // namespace
@@ -32,6 +33,7 @@ void validateWorldSettings(const WorldSettings& s) {
   check(s.max_contacts_per_geom >= 1 && s.max_contacts_per_geom <= 64, "max_contacts_per_geom must be in [1, 64]");
   check(std::isfinite(s.settle_time) && s.settle_time >= 0.0, "settle_time must be >= 0");
   checkMaterial(s.track_terrain, "track_terrain");
+  check(std::isfinite(s.belt_slip) && s.belt_slip >= 0.0, "belt_slip must be >= 0");
   checkMaterial(s.wheel_track, "wheel_track");
   checkMaterial(s.chassis_terrain, "chassis_terrain");
   checkMaterial(s.default_material, "default");
