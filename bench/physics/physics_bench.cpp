@@ -30,8 +30,8 @@ struct Run {
 };
 
 // Steps only (placement and settling excluded), on one core.
-Run measure(const std::shared_ptr<const octomap::OcTree>& map, ModelType model, int elements, double x0,
-            double seconds) {
+Run measure(const std::shared_ptr<const octomap::OcTree>& map, ModelType model, int elements,
+            double x0, double seconds) {
   VehicleParams vp;
   vp.track.element_count = elements;
   Simulation sim(map, vp, model);
@@ -63,8 +63,9 @@ std::shared_ptr<octomap::OcTree> roughField(int n, int layers, double res, unsig
     for (int j = 0; j < n; ++j) {
       const int top = bump(rng);
       for (int k = -layers + 1 + top; k <= top; ++k) {
-        tree->updateNode(octomap::point3d((i - n / 2 + 0.5) * res, (j - n / 2 + 0.5) * res, (k - 0.5) * res), true,
-                         true);
+        tree->updateNode(
+            octomap::point3d((i - n / 2 + 0.5) * res, (j - n / 2 + 0.5) * res, (k - 0.5) * res),
+            true, true);
       }
     }
   }
@@ -76,7 +77,9 @@ std::shared_ptr<octomap::OcTree> roughField(int n, int layers, double res, unsig
 void terrainQueries() {
   ensureOdeThread();
   std::printf("\n### Terrain geom: one element box against the octree\n\n");
-  std::printf("| occupied leaves | tree build (s) | query (us) | leaves tested / query |\n|---:|---:|---:|---:|\n");
+  std::printf(
+      "| occupied leaves | tree build (s) | query (us) | leaves tested / query "
+      "|\n|---:|---:|---:|---:|\n");
   for (int n : {20, 100, 316}) {
     const auto b0 = Clock::now();
     const auto tree = roughField(n, 10, 0.05, 1);
@@ -105,9 +108,12 @@ int main(int argc, char** argv) {
   const double seconds = argc > 1 ? std::atof(argv[1]) : 10.0;
   const auto flat = terrain::makeBuiltinWorld("flat", 0.05).tree;
   const auto rubble = terrain::makeBuiltinWorld("rubble", 0.05).tree;
-  std::printf("### Real-time factor (%.0f s simulated per run, one core, step %.3f s, %d iterations)\n\n", seconds,
-              WorldSettings().step, WorldSettings().iterations);
-  std::printf("| model | world | elements/track | real-time factor | ms/step | contacts/step | snapshot bytes |\n");
+  std::printf(
+      "### Real-time factor (%.0f s simulated per run, one core, step %.3f s, %d iterations)\n\n",
+      seconds, WorldSettings().step, WorldSettings().iterations);
+  std::printf(
+      "| model | world | elements/track | real-time factor | ms/step | contacts/step | snapshot "
+      "bytes |\n");
   std::printf("|---|---|---:|---:|---:|---:|---:|\n");
   double chain40[2] = {0, 0}, surface[2] = {0, 0};
   for (int w = 0; w < 2; ++w) {
@@ -118,18 +124,18 @@ int main(int argc, char** argv) {
     for (int n : {20, 40, 80}) {
       const Run r = measure(map, ModelType::kChain, n, x0, seconds);
       if (n == 40) chain40[w] = r.rtf;
-      std::printf("| chain | %s | %d | %.1f | %.3f | %.0f | %zu |\n", name, n, r.rtf, r.ms_per_step, r.contacts,
-                  r.snapshot_bytes);
+      std::printf("| chain | %s | %d | %.1f | %.3f | %.0f | %zu |\n", name, n, r.rtf, r.ms_per_step,
+                  r.contacts, r.snapshot_bytes);
       std::fflush(stdout);
     }
     const Run s = measure(map, ModelType::kSurface, 40, x0, seconds);
     surface[w] = s.rtf;
-    std::printf("| surface | %s | - | %.1f | %.3f | %.0f | %zu |\n", name, s.rtf, s.ms_per_step, s.contacts,
-                s.snapshot_bytes);
+    std::printf("| surface | %s | - | %.1f | %.3f | %.0f | %zu |\n", name, s.rtf, s.ms_per_step,
+                s.contacts, s.snapshot_bytes);
     std::fflush(stdout);
   }
-  std::printf("\nsurface / chain(2x40) speed-up: flat %.1fx, rubble %.1fx\n", surface[0] / chain40[0],
-              surface[1] / chain40[1]);
+  std::printf("\nsurface / chain(2x40) speed-up: flat %.1fx, rubble %.1fx\n",
+              surface[0] / chain40[0], surface[1] / chain40[1]);
   terrainQueries();
   return 0;
 }

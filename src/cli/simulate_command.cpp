@@ -39,7 +39,8 @@ std::vector<Control> parseControls(const std::string& text) {
   while (std::getline(ss, item, ';')) {
     if (item.find_first_not_of(" \t") == std::string::npos) continue;
     const auto v = parseNumbers(item, 3, "--controls entry '" + item + "'");
-    if (v[2] < 0.0) throw Error(Status::kInvalidInput, "--controls: negative duration in '" + item + "'");
+    if (v[2] < 0.0)
+      throw Error(Status::kInvalidInput, "--controls: negative duration in '" + item + "'");
     out.push_back({v[0], v[1], v[2]});
   }
   if (out.empty()) throw Error(Status::kInvalidInput, "--controls: expected \"vl,vr,seconds;...\"");
@@ -73,7 +74,8 @@ void runSimulate(const SimulateArgs& args) {
       sim.step();
       const physics::Health h = sim.health();
       if (!h.stable()) {
-        throw Error(Status::kError, "simulation became unstable at t = " + std::to_string(sim.time()) + " s");
+        throw Error(Status::kError,
+                    "simulation became unstable at t = " + std::to_string(sim.time()) + " s");
       }
       const Eigen::Vector3d p = sim.chassisPose().translation();
       distance += (p - last).head<2>().norm();
@@ -86,7 +88,8 @@ void runSimulate(const SimulateArgs& args) {
       ++steps;
     }
   }
-  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+  const double wall =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   const double sim_time = sim.time() - t0;
   const Eigen::Isometry3d pose = sim.chassisPose();
   const Eigen::Matrix3d r = pose.linear();
@@ -94,13 +97,18 @@ void runSimulate(const SimulateArgs& args) {
   const double yaw = std::atan2(r(1, 0), r(0, 0));
   const double rtf = wall > 0.0 ? sim_time / wall : 0.0;
   const double mean = sim_time > 0.0 ? distance / sim_time : 0.0;
-  const Eigen::Vector2d achieved = steps > 0 ? Eigen::Vector2d(achieved_sum / steps) : Eigen::Vector2d::Zero();
+  const Eigen::Vector2d achieved =
+      steps > 0 ? Eigen::Vector2d(achieved_sum / steps) : Eigen::Vector2d::Zero();
   if (args.json) {
     nlohmann::json j;
     j["status"] = "ok";
     j["model"] = physics::toString(model);
-    j["final_pose"] = {{"x", pose.translation().x()}, {"y", pose.translation().y()}, {"z", pose.translation().z()},
-                       {"roll", h.roll},           {"pitch", h.pitch},           {"yaw", yaw}};
+    j["final_pose"] = {{"x", pose.translation().x()},
+                       {"y", pose.translation().y()},
+                       {"z", pose.translation().z()},
+                       {"roll", h.roll},
+                       {"pitch", h.pitch},
+                       {"yaw", yaw}};
     j["distance_m"] = distance;
     j["displacement_m"] = (pose.translation() - p0).head<2>().norm();
     j["mean_speed_mps"] = mean;
@@ -117,9 +125,10 @@ void runSimulate(const SimulateArgs& args) {
     printJson(j);
   } else {
     std::cout << physics::toString(model) << ": final pose (" << pose.translation().x() << ", "
-              << pose.translation().y() << ", " << pose.translation().z() << ", yaw " << yaw << "), "
-              << distance << " m at " << mean << " m/s, max planar error " << max_planar << " m, "
-              << sim_time << " s simulated in " << wall << " s (" << rtf << "x real time)\n";
+              << pose.translation().y() << ", " << pose.translation().z() << ", yaw " << yaw
+              << "), " << distance << " m at " << mean << " m/s, max planar error " << max_planar
+              << " m, " << sim_time << " s simulated in " << wall << " s (" << rtf
+              << "x real time)\n";
   }
 }
 
@@ -127,14 +136,19 @@ void runSimulate(const SimulateArgs& args) {
 
 void registerSimulateCommand(CLI::App& app) {
   auto args = std::make_shared<SimulateArgs>();
-  CLI::App* cmd = app.add_subcommand("simulate", "Drive the robot open-loop in the physics and report where it went");
-  cmd->add_option("--map", args->map, "map file (.bt/.ot/.pcd/.ply/.stl) or builtin:NAME[:k=v,...]")->required();
+  CLI::App* cmd = app.add_subcommand(
+      "simulate", "Drive the robot open-loop in the physics and report where it went");
+  cmd->add_option("--map", args->map, "map file (.bt/.ot/.pcd/.ply/.stl) or builtin:NAME[:k=v,...]")
+      ->required();
   cmd->add_option("--model", args->model, "track model: chain or surface")->capture_default_str();
-  cmd->add_option("--start", args->start, "x,y,z,yaw: ground contact point and heading")->capture_default_str();
-  cmd->add_option("--controls", args->controls, "\"vl,vr,seconds;...\" track speeds (m/s) and durations")
+  cmd->add_option("--start", args->start, "x,y,z,yaw: ground contact point and heading")
+      ->capture_default_str();
+  cmd->add_option("--controls", args->controls,
+                  "\"vl,vr,seconds;...\" track speeds (m/s) and durations")
       ->required();
   cmd->add_option("--robot", args->robot, "robot YAML (default: the package's config/robot.yaml)");
-  cmd->add_option("--resolution", args->resolution, "voxel size (m) for builtin worlds, clouds and meshes")
+  cmd->add_option("--resolution", args->resolution,
+                  "voxel size (m) for builtin worlds, clouds and meshes")
       ->capture_default_str();
   cmd->add_flag("--json", args->json, "print JSON on stdout");
   cmd->callback([args] { runSimulate(*args); });

@@ -50,7 +50,9 @@ class ChainTrackModel : public VehicleModel {
   double pitch_ = 0.0;
   double drive_radius_ = 0.0;
   OctreeTerrain::NormalMode grouser_mode_ = OctreeTerrain::NormalMode::kSurface;
-  OctreeTerrain::NormalMode plate_mode_ = OctreeTerrain::NormalMode::kKeepRobotFaces;  ///< Wheel contact radius: track speed = sprocket rate x this.
+  OctreeTerrain::NormalMode plate_mode_ =
+      OctreeTerrain::NormalMode::kKeepRobotFaces;  ///< Wheel contact radius: track speed = sprocket
+                                                   ///< rate x this.
   std::vector<Wheel> wheels_[2];
   std::vector<Element> chain_[2];
   std::vector<dBodyID> elements_[2];

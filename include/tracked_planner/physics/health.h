@@ -4,12 +4,12 @@ namespace tracked_planner::physics {
 
 /// @brief Validity signals of the current simulation state, for the planner's checker.
 struct Health {
-  bool chassis_contact = false;  ///< The chassis touched the terrain in the last step.
-  bool wheel_contact = false;    ///< A wheel rim touched the terrain in the last step.
-  double roll = 0.0;             ///< Chassis roll (rad).
-  double pitch = 0.0;            ///< Chassis pitch (rad).
-  bool non_finite = false;       ///< Some body state is NaN or infinite.
-  bool exploding = false;        ///< Some body moves faster than the physical bound.
+  bool chassis_contact = false;    ///< The chassis touched the terrain in the last step.
+  bool wheel_contact = false;      ///< A wheel rim touched the terrain in the last step.
+  double roll = 0.0;               ///< Chassis roll (rad).
+  double pitch = 0.0;              ///< Chassis pitch (rad).
+  bool non_finite = false;         ///< Some body state is NaN or infinite.
+  bool exploding = false;          ///< Some body moves faster than the physical bound.
   double max_linear_speed = 0.0;   ///< Fastest body (m/s).
   double max_angular_speed = 0.0;  ///< Fastest spinning body (rad/s), wheels excluded.
   double max_planar_error = 0.0;   ///< Largest element distance from its track plane (m).
@@ -22,7 +22,7 @@ struct Health {
 
 /// @brief Physical bounds used for Health::exploding.
 struct HealthLimits {
-  double max_linear_speed = 15.0;   ///< m/s
+  double max_linear_speed = 15.0;  ///< m/s
   /// rad/s, wheels excluded. A link wraps a wheel at v/r (12.5 rad/s at full speed) and whips
   /// several times faster when struck by rubble; 20x the wrap rate is a body blowing up.
   double max_angular_speed = 250.0;

@@ -5,9 +5,9 @@
 #include <unordered_map>
 #include <vector>
 
-#include <Eigen/Core>
-#include <ode/ode.h>
 #include <octomap/OcTree.h>
+#include <ode/ode.h>
+#include <Eigen/Core>
 
 namespace tracked_planner::physics {
 
@@ -67,7 +67,8 @@ class OctreeTerrain {
   int max_contacts_ = 4;
   NormalMode normal_mode_ = NormalMode::kKeepRobotFaces;
   Stats stats_;
-  std::unordered_map<std::uint64_t, Eigen::Vector3d> normal_cache_;  // exact: results must not depend on it
+  std::unordered_map<std::uint64_t, Eigen::Vector3d>
+      normal_cache_;  // exact: results must not depend on it
   std::vector<dContactGeom> buffer_;
 };
 

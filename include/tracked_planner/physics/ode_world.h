@@ -1,7 +1,7 @@
 #pragma once
 
-#include <Eigen/Core>
 #include <ode/ode.h>
+#include <Eigen/Core>
 
 #include "tracked_planner/physics/world_settings.h"
 

@@ -1,7 +1,7 @@
 #pragma once
 
-#include <Eigen/Core>
 #include <ode/ode.h>
+#include <Eigen/Core>
 
 namespace tracked_planner::physics {
 
@@ -42,13 +42,15 @@ class PlanarJoint {
   double angularError() const;
 
   /// @brief World-frame plane normal n, anchor a, element origin p1 and frame origin p2.
-  void geometry(Eigen::Vector3d* n, Eigen::Vector3d* a, Eigen::Vector3d* p1, Eigen::Vector3d* p2) const;
+  void geometry(Eigen::Vector3d* n, Eigen::Vector3d* a, Eigen::Vector3d* p1,
+                Eigen::Vector3d* p2) const;
 
   /// @brief The translational row of DESIGN.md for positions p1, p2 and normal n (rhs for c, k).
-  static Row translationalRow(const Eigen::Vector3d& p1, const Eigen::Vector3d& p2, const Eigen::Vector3d& n,
-                              double c, double k);
+  static Row translationalRow(const Eigen::Vector3d& p1, const Eigen::Vector3d& p2,
+                              const Eigen::Vector3d& n, double c, double k);
   /// @brief The rotational row about plane axis u (rhs for element axis a1, normal n, k).
-  static Row rotationalRow(const Eigen::Vector3d& u, const Eigen::Vector3d& a1, const Eigen::Vector3d& n, double k);
+  static Row rotationalRow(const Eigen::Vector3d& u, const Eigen::Vector3d& a1,
+                           const Eigen::Vector3d& n, double k);
 
   /// @brief The AMotor (for inspection).
   dJointID motor() const { return motor_; }

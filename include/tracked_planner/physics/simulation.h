@@ -3,8 +3,8 @@
 #include <memory>
 #include <vector>
 
-#include <Eigen/Geometry>
 #include <octomap/OcTree.h>
+#include <Eigen/Geometry>
 
 #include "tracked_planner/physics/health.h"
 #include "tracked_planner/physics/vehicle_model.h"
@@ -28,8 +28,8 @@ class OctreeTerrain;
 class Simulation {
  public:
   /// @brief Builds the world; throws Error(kInvalidInput) for bad parameters or a null map.
-  Simulation(std::shared_ptr<const octomap::OcTree> map, const VehicleParams& vehicle, ModelType model,
-             const WorldSettings& world = WorldSettings());
+  Simulation(std::shared_ptr<const octomap::OcTree> map, const VehicleParams& vehicle,
+             ModelType model, const WorldSettings& world = WorldSettings());
   ~Simulation();
   Simulation(const Simulation&) = delete;
   Simulation& operator=(const Simulation&) = delete;

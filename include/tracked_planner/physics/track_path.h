@@ -42,9 +42,9 @@ class TrackPath {
     bool arc = false;
     Eigen::Vector2d a = Eigen::Vector2d::Zero();  ///< Segment start, or arc centre.
     Eigen::Vector2d b = Eigen::Vector2d::Zero();  ///< Segment end (unused for arcs).
-    double angle0 = 0.0;  ///< Arc start angle of the outward normal.
-    double sweep = 0.0;   ///< Arc sweep (rad, positive).
-    double s0 = 0.0;      ///< Arc length at the piece start.
+    double angle0 = 0.0;                          ///< Arc start angle of the outward normal.
+    double sweep = 0.0;                           ///< Arc sweep (rad, positive).
+    double s0 = 0.0;                              ///< Arc length at the piece start.
     double len = 0.0;
   };
   Sample samplePiece(const Piece& piece, double ds) const;

@@ -3,8 +3,8 @@
 #include <string>
 #include <vector>
 
-#include <Eigen/Geometry>
 #include <ode/ode.h>
+#include <Eigen/Geometry>
 
 #include "tracked_planner/physics/health.h"
 #include "tracked_planner/physics/octree_terrain.h"
@@ -116,7 +116,9 @@ class VehicleModel {
 };
 
 /// @brief Side sign: +1 for the left track (y > 0), -1 for the right.
-inline double sideSign(int side) { return side == 0 ? 1.0 : -1.0; }
+inline double sideSign(int side) {
+  return side == 0 ? 1.0 : -1.0;
+}
 
 /// @brief Rotation part of a body's pose.
 Eigen::Matrix3d bodyRotation(dBodyID body);

@@ -11,27 +11,27 @@ enum class WheelRole { kSprocket, kIdler, kRoadWheel };
 /// @brief One wheel of a track, in the chassis (base_link) frame; the same on both sides.
 struct WheelParams {
   WheelRole role = WheelRole::kRoadWheel;
-  double x = 0.0;       ///< Axle position along the chassis (m).
-  double z = 0.0;       ///< Axle height relative to base_link (m).
-  double radius = 0.08; ///< Wheel radius (m); the chain's inner face wraps it.
-  double mass = 1.5;    ///< Mass (kg).
+  double x = 0.0;        ///< Axle position along the chassis (m).
+  double z = 0.0;        ///< Axle height relative to base_link (m).
+  double radius = 0.08;  ///< Wheel radius (m); the chain's inner face wraps it.
+  double mass = 1.5;     ///< Mass (kg).
 };
 
 /// @brief Track parameters (config/robot.yaml `track:`).
 struct TrackParams {
-  int element_count = 40;          ///< Chain elements per track.
-  double element_length = 0.0;     ///< Plate length along the track (m); 0 = 95 % of the pitch.
+  int element_count = 40;            ///< Chain elements per track.
+  double element_length = 0.0;       ///< Plate length along the track (m); 0 = 95 % of the pitch.
   double element_thickness = 0.015;  ///< Plate thickness (m).
-  double grouser_height = 0.02;    ///< Grouser height above the plate (m).
+  double grouser_height = 0.02;      ///< Grouser height above the plate (m).
   double grouser_thickness = 0.008;  ///< Grouser length along the track (m).
-  double width = 0.12;             ///< Track width (m).
-  double element_mass = 0.6;       ///< Mass of one element with its grouser (kg).
-  double track_body_mass = 2.0;    ///< Mass of the side frame carrying the wheels (kg).
-  double max_speed = 1.0;          ///< Motor speed limit (m/s); commands are clamped to it.
-  double max_torque = 60.0;        ///< Sprocket motor torque limit (N m).
-  double max_acceleration = 2.0;   ///< Drive controller ramp of the track speed (m/s^2); 0 = none.
-  double max_backbend = 0.15;      ///< Largest backward bend between two links (rad).
-  double tension = 600.0;          ///< Chain pretension set by the idler's tensioner spring (N).
+  double width = 0.12;               ///< Track width (m).
+  double element_mass = 0.6;         ///< Mass of one element with its grouser (kg).
+  double track_body_mass = 2.0;      ///< Mass of the side frame carrying the wheels (kg).
+  double max_speed = 1.0;            ///< Motor speed limit (m/s); commands are clamped to it.
+  double max_torque = 60.0;          ///< Sprocket motor torque limit (N m).
+  double max_acceleration = 2.0;  ///< Drive controller ramp of the track speed (m/s^2); 0 = none.
+  double max_backbend = 0.15;     ///< Largest backward bend between two links (rad).
+  double tension = 600.0;         ///< Chain pretension set by the idler's tensioner spring (N).
   double tensioner_stiffness = 5e4;  ///< Tensioner spring along the idler's travel (N/m).
   double tensioner_damping = 500.0;  ///< Tensioner damping (N s/m).
 };

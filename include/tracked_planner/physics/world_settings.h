@@ -4,24 +4,24 @@ namespace tracked_planner::physics {
 
 /// @brief Friction and softness of one material pair (ODE surface parameters).
 struct ContactMaterial {
-  double mu = 0.8;        ///< Coulomb friction along the first direction (along the track).
-  double mu2 = 0.8;       ///< Friction along the second direction (across the track).
-  double soft_erp = 0.2;  ///< Penetration correction per step (fraction).
-  double soft_cfm = 1e-5; ///< Contact softness (m/N, scaled by ODE per step).
-  double slip1 = 0.0;     ///< Force-dependent slip along the first direction (m/s per N).
+  double mu = 0.8;         ///< Coulomb friction along the first direction (along the track).
+  double mu2 = 0.8;        ///< Friction along the second direction (across the track).
+  double soft_erp = 0.2;   ///< Penetration correction per step (fraction).
+  double soft_cfm = 1e-5;  ///< Contact softness (m/N, scaled by ODE per step).
+  double slip1 = 0.0;      ///< Force-dependent slip along the first direction (m/s per N).
 };
 
 /// @brief ODE world parameters: fixed step, solver and contact materials.
 struct WorldSettings {
-  double step = 0.01;          ///< Fixed integration step (s).
-  int iterations = 40;         ///< QuickStep iterations per step.
-  double erp = 0.2;            ///< Global error reduction (joints, planar joint correction).
-  double cfm = 1e-6;           ///< Global constraint force mixing.
-  double gravity = -9.81;      ///< Gravity along world z (m/s^2).
-  double surface_layer = 0.002;      ///< Allowed penetration before correction (m).
-  double max_correcting_vel = 2.0;   ///< Cap on penetration correction velocity (m/s).
-  int max_contacts_per_geom = 4;     ///< Contacts kept per robot geom against the terrain.
-  double settle_time = 1.0;          ///< Time the robot settles after placeRobot (s).
+  double step = 0.01;               ///< Fixed integration step (s).
+  int iterations = 40;              ///< QuickStep iterations per step.
+  double erp = 0.2;                 ///< Global error reduction (joints, planar joint correction).
+  double cfm = 1e-6;                ///< Global constraint force mixing.
+  double gravity = -9.81;           ///< Gravity along world z (m/s^2).
+  double surface_layer = 0.002;     ///< Allowed penetration before correction (m).
+  double max_correcting_vel = 2.0;  ///< Cap on penetration correction velocity (m/s).
+  int max_contacts_per_geom = 4;    ///< Contacts kept per robot geom against the terrain.
+  double settle_time = 1.0;         ///< Time the robot settles after placeRobot (s).
   /// Serialise stepping across threads so ODE's global solver seed can be reset each step:
   /// required for bitwise determinism when several Simulation instances run in parallel.
   bool deterministic = true;

@@ -10,25 +10,29 @@ bool aabbOverlap(dGeomID a, dGeomID b) {
   dReal x[6], y[6];
   dGeomGetAABB(a, x);
   dGeomGetAABB(b, y);
-  return x[0] <= y[1] && y[0] <= x[1] && x[2] <= y[3] && y[2] <= x[3] && x[4] <= y[5] && y[4] <= x[5];
+  return x[0] <= y[1] && y[0] <= x[1] && x[2] <= y[3] && y[2] <= x[3] && x[4] <= y[5] &&
+         y[4] <= x[5];
 }
 
 }  // namespace
 
-ChainTrackModel::ChainTrackModel(OdeWorld& world, OctreeTerrain& terrain, const VehicleParams& params)
+ChainTrackModel::ChainTrackModel(OdeWorld& world, OctreeTerrain& terrain,
+                                 const VehicleParams& params)
     : VehicleModel(world, terrain, params) {
   const VehicleParams& p = params_;
   const TrackParams& t = p.track;
   buildChassisAndFrames(t.track_body_mass, true);
 
   std::vector<Eigen::Vector2d> centres;
-  for (const WheelParams& w : p.wheels) centres.emplace_back(w.x, w.z);
+  for (const WheelParams& w : p.wheels)
+    centres.emplace_back(w.x, w.z);
   const TrackPath path(centres, p.pitchRadius());
   const std::vector<Eigen::Vector2d> hinges = path.chainHinges(t.element_count, &pitch_);
   const double element_length = t.element_length > 0.0 ? t.element_length : 0.95 * pitch_;
   // The wheels touch the middle of each chord wrapped around them, minus a little clearance.
   const double half_angle = std::asin(std::min(1.0, 0.5 * pitch_ / p.pitchRadius()));
-  const double wheel_contact_radius = p.pitchRadius() * std::cos(half_angle) - 0.5 * t.element_thickness - 5e-4;
+  const double wheel_contact_radius =
+      p.pitchRadius() * std::cos(half_angle) - 0.5 * t.element_thickness - 5e-4;
   // Bottom runs are driven at the contact radius, wrapped elements at the pitch radius; the
   // chain runs between the two (measured on flat ground), so convert with their mean.
   drive_radius_ = 0.5 * (wheel_contact_radius + p.pitchRadius());
@@ -36,7 +40,8 @@ ChainTrackModel::ChainTrackModel(OdeWorld& world, OctreeTerrain& terrain, const 
   for (int side = 0; side < 2; ++side) {
     const double y = sideSign(side) * p.track_y;
     // Wheels: ODE cylinders lie along their body z, so turn body z onto the lateral axis.
-    const Eigen::Matrix3d wheel_rot = Eigen::AngleAxisd(M_PI / 2.0, Eigen::Vector3d::UnitX()).toRotationMatrix();
+    const Eigen::Matrix3d wheel_rot =
+        Eigen::AngleAxisd(M_PI / 2.0, Eigen::Vector3d::UnitX()).toRotationMatrix();
     for (const WheelParams& w : p.wheels) {
       Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
       pose.linear() = wheel_rot;
@@ -52,7 +57,8 @@ ChainTrackModel::ChainTrackModel(OdeWorld& world, OctreeTerrain& terrain, const 
         // other axles) is a spring-damper; its rest point lies tension/stiffness further out,
         // so the chain built around the nominal idler position starts pretensioned.
         Eigen::Vector2d centroid = Eigen::Vector2d::Zero();
-        for (const Eigen::Vector2d& c : centres) centroid += c / static_cast<double>(centres.size());
+        for (const Eigen::Vector2d& c : centres)
+          centroid += c / static_cast<double>(centres.size());
         const Eigen::Vector2d dir = (Eigen::Vector2d(w.x, w.z) - centroid).normalized();
         const double preload = t.tension / t.tensioner_stiffness;
         const Eigen::Vector3d out(w.x + preload * dir.x(), y, w.z + preload * dir.y());
@@ -88,7 +94,8 @@ ChainTrackModel::ChainTrackModel(OdeWorld& world, OctreeTerrain& terrain, const 
     // from +y), z outward (grouser side), y = -world y for every element.
     const int n = t.element_count;
     dMass em;
-    dMassSetBoxTotal(&em, t.element_mass, element_length, t.width, t.element_thickness + t.grouser_height);
+    dMassSetBoxTotal(&em, t.element_mass, element_length, t.width,
+                     t.element_thickness + t.grouser_height);
     for (int i = 0; i < n; ++i) {
       const Eigen::Vector2d& a = hinges[i];
       const Eigen::Vector2d& b = hinges[(i + 1) % n];
@@ -103,16 +110,18 @@ ChainTrackModel::ChainTrackModel(OdeWorld& world, OctreeTerrain& terrain, const 
       pose.translation() = Eigen::Vector3d(mid.x(), y, mid.y());
       Element e;
       e.body = addBody(pose, em);
-      e.plate = addBox(e.body, Eigen::Vector3d(element_length, t.width, t.element_thickness), Eigen::Vector3d::Zero());
-      e.grouser = t.grouser_height > 0.0
-                      ? addBox(e.body, Eigen::Vector3d(t.grouser_thickness, t.width, t.grouser_height),
-                               Eigen::Vector3d(0.0, 0.0, 0.5 * (t.element_thickness + t.grouser_height)))
-                      : nullptr;
+      e.plate = addBox(e.body, Eigen::Vector3d(element_length, t.width, t.element_thickness),
+                       Eigen::Vector3d::Zero());
+      e.grouser =
+          t.grouser_height > 0.0
+              ? addBox(e.body, Eigen::Vector3d(t.grouser_thickness, t.width, t.grouser_height),
+                       Eigen::Vector3d(0.0, 0.0, 0.5 * (t.element_thickness + t.grouser_height)))
+              : nullptr;
       chain_[side].push_back(e);
       elements_[side].push_back(e.body);
-      planar_.push_back(std::make_unique<PlanarJoint>(world_.world(), e.body, frame_[side],
-                                                      Eigen::Vector3d(0.0, -1.0, 0.0), Eigen::Vector3d(0.0, y, 0.0),
-                                                      Eigen::Vector3d(0.0, 1.0, 0.0)));
+      planar_.push_back(std::make_unique<PlanarJoint>(
+          world_.world(), e.body, frame_[side], Eigen::Vector3d(0.0, -1.0, 0.0),
+          Eigen::Vector3d(0.0, y, 0.0), Eigen::Vector3d(0.0, 1.0, 0.0)));
     }
     for (int i = 0; i < n; ++i) {
       const Eigen::Vector2d& h = hinges[(i + 1) % n];
@@ -146,7 +155,8 @@ void ChainTrackModel::prepareStep() {
   // then drifts to one side).
   const int n_links = static_cast<int>(chain_[0].size());
   for (int i = 0; i < n_links; ++i) {
-    for (int side = 0; side < 2; ++side) planar_[side * n_links + i]->addRows(world_.stepGroup(), fps, ws.erp);
+    for (int side = 0; side < 2; ++side)
+      planar_[side * n_links + i]->addRows(world_.stepGroup(), fps, ws.erp);
   }
 
   const int chassis_hits = terrainContacts(chassis_geom_);
@@ -184,7 +194,8 @@ void ChainTrackModel::prepareStep() {
         // The sprocket's teeth engage the links: no slip while in contact (unbounded friction);
         // idlers and road wheels roll on the links with ordinary friction.
         const ContactMaterial& m = w.role == WheelRole::kSprocket ? tooth_material : ws.wheel_track;
-        for (int c = 0; c < n; ++c) world_.addContact(contact_buffer_[c], w.body, e.body, m);
+        for (int c = 0; c < n; ++c)
+          world_.addContact(contact_buffer_[c], w.body, e.body, m);
       }
     }
   }
@@ -209,8 +220,9 @@ double ChainTrackModel::maxHingeError() const {
     dVector3 a1, a2;
     dJointGetHingeAnchor(h, a1);
     dJointGetHingeAnchor2(h, a2);
-    worst = std::max(worst, std::sqrt((a1[0] - a2[0]) * (a1[0] - a2[0]) + (a1[1] - a2[1]) * (a1[1] - a2[1]) +
-                                      (a1[2] - a2[2]) * (a1[2] - a2[2])));
+    worst = std::max(
+        worst, std::sqrt((a1[0] - a2[0]) * (a1[0] - a2[0]) + (a1[1] - a2[1]) * (a1[1] - a2[1]) +
+                         (a1[2] - a2[2]) * (a1[2] - a2[2])));
   }
   return worst;
 }

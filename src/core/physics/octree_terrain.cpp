@@ -12,7 +12,9 @@
 namespace tracked_planner::physics {
 namespace {
 
-OctreeTerrain* terrainOf(dGeomID geom) { return *static_cast<OctreeTerrain**>(dGeomGetClassData(geom)); }
+OctreeTerrain* terrainOf(dGeomID geom) {
+  return *static_cast<OctreeTerrain**>(dGeomGetClassData(geom));
+}
 
 int collideTerrain(dGeomID terrain, dGeomID other, int flags, dContactGeom* contacts, int skip) {
   OctreeTerrain* self = terrainOf(terrain);
@@ -25,8 +27,10 @@ dColliderFn* terrainCollider(int other_class) {
     case dBoxClass:
     case dCylinderClass:
     case dSphereClass:
-    case dCapsuleClass: return &collideTerrain;
-    default: return nullptr;
+    case dCapsuleClass:
+      return &collideTerrain;
+    default:
+      return nullptr;
   }
 }
 
@@ -35,9 +39,12 @@ void terrainAabb(dGeomID geom, dReal aabb[6]) {
   Eigen::Vector3d lo = Eigen::Vector3d::Zero();
   Eigen::Vector3d hi = Eigen::Vector3d::Zero();
   if (self) self->bounds(&lo, &hi);
-  aabb[0] = lo.x(); aabb[1] = hi.x();
-  aabb[2] = lo.y(); aabb[3] = hi.y();
-  aabb[4] = lo.z(); aabb[5] = hi.z();
+  aabb[0] = lo.x();
+  aabb[1] = hi.x();
+  aabb[2] = lo.y();
+  aabb[3] = hi.y();
+  aabb[4] = lo.z();
+  aabb[5] = hi.z();
 }
 
 // Registers the class once and fills ODE's lazy collider table for every class we handle
@@ -78,7 +85,8 @@ bool alignedWithAny(const Eigen::Vector3d& n, const Eigen::Vector3d axes[3]) {
 
 }  // namespace
 
-OctreeTerrain::OctreeTerrain(std::shared_ptr<const octomap::OcTree> tree, dSpaceID space) : tree_(std::move(tree)) {
+OctreeTerrain::OctreeTerrain(std::shared_ptr<const octomap::OcTree> tree, dSpaceID space)
+    : tree_(std::move(tree)) {
   if (!tree_) throw Error(Status::kInvalidInput, "terrain octree is null");
   ensureOdeThread();
   geom_ = dCreateGeom(terrainClass());
@@ -110,10 +118,12 @@ bool OctreeTerrain::occupied(const Eigen::Vector3d& p) const {
   return node && tree_->isNodeOccupied(node);
 }
 
-Eigen::Vector3d OctreeTerrain::surfaceNormal(const Eigen::Vector3d& centre, double size, unsigned depth) {
+Eigen::Vector3d OctreeTerrain::surfaceNormal(const Eigen::Vector3d& centre, double size,
+                                             unsigned depth) {
   const octomap::OcTreeKey key = tree_->coordToKey(centre.x(), centre.y(), centre.z());
-  const std::uint64_t id = static_cast<std::uint64_t>(key[0]) | (static_cast<std::uint64_t>(key[1]) << 16) |
-                           (static_cast<std::uint64_t>(key[2]) << 32) | (static_cast<std::uint64_t>(depth) << 48);
+  const std::uint64_t id =
+      static_cast<std::uint64_t>(key[0]) | (static_cast<std::uint64_t>(key[1]) << 16) |
+      (static_cast<std::uint64_t>(key[2]) << 32) | (static_cast<std::uint64_t>(depth) << 48);
   auto it = normal_cache_.find(id);
   if (it != normal_cache_.end()) return it->second;
   // Occupancy gradient over the 26-neighbourhood: points from solid to empty.
@@ -141,11 +151,13 @@ int OctreeTerrain::collide(dGeomID other, int max_contacts, dContactGeom* contac
   // Face normals of a box geom: a contact along one of them is the robot's flat face touching
   // a voxel edge, whose true normal is the robot face's, not the voxel's.
   const bool box_other = dGeomGetClass(other) == dBoxClass;
-  const Eigen::Vector3d world_axes[3] = {Eigen::Vector3d::UnitX(), Eigen::Vector3d::UnitY(), Eigen::Vector3d::UnitZ()};
+  const Eigen::Vector3d world_axes[3] = {Eigen::Vector3d::UnitX(), Eigen::Vector3d::UnitY(),
+                                         Eigen::Vector3d::UnitZ()};
   Eigen::Vector3d axes[3];
   if (box_other) {
     const dReal* r = dGeomGetRotation(other);
-    for (int k = 0; k < 3; ++k) axes[k] = Eigen::Vector3d(r[k], r[4 + k], r[8 + k]);
+    for (int k = 0; k < 3; ++k)
+      axes[k] = Eigen::Vector3d(r[k], r[4 + k], r[8 + k]);
   }
   buffer_.clear();
   const octomap::point3d lo(aabb[0], aabb[2], aabb[4]);
@@ -160,7 +172,8 @@ int OctreeTerrain::collide(dGeomID other, int max_contacts, dContactGeom* contac
     dContactGeom tmp[4];
     const int n = dCollide(scratch_, other, 4, tmp, sizeof(dContactGeom));
     if (n <= 0) continue;
-    const Eigen::Vector3d surface = surfaceNormal(Eigen::Vector3d(c.x(), c.y(), c.z()), size, it.getDepth());
+    const Eigen::Vector3d surface =
+        surfaceNormal(Eigen::Vector3d(c.x(), c.y(), c.z()), size, it.getDepth());
     for (int i = 0; i < n; ++i) {
       dContactGeom g = tmp[i];
       // ODE's normal points into the first geom (the leaf); its outward face normal is -normal.
@@ -168,8 +181,9 @@ int OctreeTerrain::collide(dGeomID other, int max_contacts, dContactGeom* contac
       // A normal along a world axis is a voxel face's, unless it is also a face of the robot box
       // (flat ground); any other normal comes from the robot's shape (a cylinder, a box face on a
       // voxel edge) and is the true one there.
-      const bool robot_face = normal_mode_ == NormalMode::kKeepRobotFaces &&
-                              (!alignedWithAny(face, world_axes) || (box_other && alignedWithAny(face, axes)));
+      const bool robot_face =
+          normal_mode_ == NormalMode::kKeepRobotFaces &&
+          (!alignedWithAny(face, world_axes) || (box_other && alignedWithAny(face, axes)));
       if (surface.squaredNorm() > 0.0) {
         const double agree = surface.dot(face);
         if (agree <= 0.05) continue;  // a face inside the solid or against the surface: drop
@@ -209,7 +223,8 @@ int OctreeTerrain::collide(dGeomID other, int max_contacts, dContactGeom* contac
       for (int i = 0; i < count; ++i) {
         if (taken[i]) continue;
         const dReal* p = buffer_[i].pos;
-        const double d = (p[0] - q[0]) * (p[0] - q[0]) + (p[1] - q[1]) * (p[1] - q[1]) + (p[2] - q[2]) * (p[2] - q[2]);
+        const double d = (p[0] - q[0]) * (p[0] - q[0]) + (p[1] - q[1]) * (p[1] - q[1]) +
+                         (p[2] - q[2]) * (p[2] - q[2]);
         gap[i] = std::min(gap[i], d);
         if (best < 0 || gap[i] > gap[best] + 1e-12) best = i;
       }
@@ -220,7 +235,8 @@ int OctreeTerrain::collide(dGeomID other, int max_contacts, dContactGeom* contac
     count = static_cast<int>(buffer_.size());
   }
   for (int i = 0; i < count; ++i) {
-    *reinterpret_cast<dContactGeom*>(reinterpret_cast<char*>(contacts) + static_cast<size_t>(i) * skip) = buffer_[i];
+    *reinterpret_cast<dContactGeom*>(reinterpret_cast<char*>(contacts) +
+                                     static_cast<size_t>(i) * skip) = buffer_[i];
   }
   stats_.contacts += count;
   return count;

@@ -28,8 +28,9 @@ OdeWorld::~OdeWorld() {
   dWorldDestroy(world_);
 }
 
-void OdeWorld::addContact(const dContactGeom& geom, dBodyID b1, dBodyID b2, const ContactMaterial& material,
-                          const Eigen::Vector3d* fdir1, double motion1) {
+void OdeWorld::addContact(const dContactGeom& geom, dBodyID b1, dBodyID b2,
+                          const ContactMaterial& material, const Eigen::Vector3d* fdir1,
+                          double motion1) {
   dContact contact{};
   contact.geom = geom;
   // Approx1: mu and mu2 are Coulomb coefficients (limits proportional to the normal force).

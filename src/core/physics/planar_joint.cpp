@@ -22,8 +22,9 @@ Eigen::Vector3d positionOf(dBodyID body) {
 
 }  // namespace
 
-PlanarJoint::PlanarJoint(dWorldID world, dBodyID element, dBodyID frame, const Eigen::Vector3d& normal_frame,
-                         const Eigen::Vector3d& anchor_frame, const Eigen::Vector3d& axis_element)
+PlanarJoint::PlanarJoint(dWorldID world, dBodyID element, dBodyID frame,
+                         const Eigen::Vector3d& normal_frame, const Eigen::Vector3d& anchor_frame,
+                         const Eigen::Vector3d& axis_element)
     : world_(world),
       element_(element),
       frame_(frame),
@@ -35,7 +36,8 @@ PlanarJoint::PlanarJoint(dWorldID world, dBodyID element, dBodyID frame, const E
   dJointSetAMotorMode(motor_, dAMotorUser);
   dJointSetAMotorNumAxes(motor_, 2);
   // Two unit axes spanning the plane, fixed to body 2 (ODE takes them in world coordinates).
-  const Eigen::Vector3d seed = std::abs(normal_frame_.x()) < 0.9 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY();
+  const Eigen::Vector3d seed =
+      std::abs(normal_frame_.x()) < 0.9 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY();
   const Eigen::Vector3d u_local = normal_frame_.cross(seed).normalized();
   const Eigen::Vector3d w_local = normal_frame_.cross(u_local);
   const Eigen::Matrix3d r2 = rotationOf(frame_);
@@ -49,7 +51,8 @@ PlanarJoint::PlanarJoint(dWorldID world, dBodyID element, dBodyID frame, const E
   dJointSetAMotorParam(motor_, dParamVel2, 0.0);
 }
 
-void PlanarJoint::geometry(Eigen::Vector3d* n, Eigen::Vector3d* a, Eigen::Vector3d* p1, Eigen::Vector3d* p2) const {
+void PlanarJoint::geometry(Eigen::Vector3d* n, Eigen::Vector3d* a, Eigen::Vector3d* p1,
+                           Eigen::Vector3d* p2) const {
   const Eigen::Matrix3d r2 = rotationOf(frame_);
   *p1 = positionOf(element_);
   *p2 = positionOf(frame_);

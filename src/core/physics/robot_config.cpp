@@ -13,7 +13,9 @@
 namespace tracked_planner::physics {
 namespace {
 
-[[noreturn]] void fail(const std::string& what) { throw Error(Status::kInvalidInput, what); }
+[[noreturn]] void fail(const std::string& what) {
+  throw Error(Status::kInvalidInput, what);
+}
 
 // Reads the keys of a YAML mapping into fields, rejecting unknown keys and wrong types.
 class Reader {
@@ -115,7 +117,9 @@ void applyUrdf(const std::string& urdf_path, VehicleParams* vehicle) {
     f.name = link->name;
     (o.y > 0.0 ? left : right).push_back(f);
   }
-  if (left.empty()) fail("URDF " + urdf_path + " has no track wheels (links named *sprocket*, *idler*, *road_wheel*)");
+  if (left.empty())
+    fail("URDF " + urdf_path +
+         " has no track wheels (links named *sprocket*, *idler*, *road_wheel*)");
   if (left.size() != right.size()) fail("URDF left and right tracks have different wheel counts");
   auto byX = [](const Found& a, const Found& b) { return a.wheel.x < b.wheel.x; };
   std::sort(left.begin(), left.end(), byX);
@@ -124,11 +128,13 @@ void applyUrdf(const std::string& urdf_path, VehicleParams* vehicle) {
   for (size_t i = 0; i < left.size(); ++i) {
     const WheelParams& l = left[i].wheel;
     const WheelParams& r = right[i].wheel;
-    if (std::abs(l.x - r.x) > 1e-6 || std::abs(l.z - r.z) > 1e-6 || std::abs(left[i].y + right[i].y) > 1e-6 ||
-        l.role != r.role || std::abs(l.radius - r.radius) > 1e-9) {
+    if (std::abs(l.x - r.x) > 1e-6 || std::abs(l.z - r.z) > 1e-6 ||
+        std::abs(left[i].y + right[i].y) > 1e-6 || l.role != r.role ||
+        std::abs(l.radius - r.radius) > 1e-9) {
       fail("URDF wheels " + left[i].name + " and " + right[i].name + " do not mirror each other");
     }
-    if (std::abs(left[i].y - left.front().y) > 1e-6) fail("URDF wheels of one track must share one y");
+    if (std::abs(left[i].y - left.front().y) > 1e-6)
+      fail("URDF wheels of one track must share one y");
     vehicle->wheels.push_back(l);
   }
   vehicle->track_y = left.front().y;

@@ -16,12 +16,14 @@ namespace {
 constexpr size_t kHeader = 5;
 constexpr size_t kPerBody = 13;
 
-[[noreturn]] void invalidStart(const std::string& what) { throw Error(Status::kInvalidStart, what); }
+[[noreturn]] void invalidStart(const std::string& what) {
+  throw Error(Status::kInvalidStart, what);
+}
 
 }  // namespace
 
-Simulation::Simulation(std::shared_ptr<const octomap::OcTree> map, const VehicleParams& vehicle, ModelType model,
-                       const WorldSettings& world)
+Simulation::Simulation(std::shared_ptr<const octomap::OcTree> map, const VehicleParams& vehicle,
+                       ModelType model, const WorldSettings& world)
     : vehicle_(vehicle), settings_(world), model_type_(model) {
   if (!map) throw Error(Status::kInvalidInput, "simulation needs a map");
   validateVehicleParams(vehicle_);
@@ -68,8 +70,8 @@ void Simulation::placeRobot(double x, double y, double ground_z, double yaw) {
   terrain_->bounds(&lo, &hi);
   if (x < lo.x() || x > hi.x() || y < lo.y() || y > hi.y()) {
     std::ostringstream msg;
-    msg << "start (" << x << ", " << y << ") is off the map [" << lo.x() << ", " << hi.x() << "] x [" << lo.y()
-        << ", " << hi.y() << "]";
+    msg << "start (" << x << ", " << y << ") is off the map [" << lo.x() << ", " << hi.x()
+        << "] x [" << lo.y() << ", " << hi.y() << "]";
     invalidStart(msg.str());
   }
   Eigen::Isometry3d base = Eigen::Isometry3d::Identity();
@@ -86,14 +88,16 @@ void Simulation::placeRobot(double x, double y, double ground_z, double yaw) {
     for (int i = 0; i < n; ++i) {
       if (contacts[i].depth > 0.02) {
         std::ostringstream msg;
-        msg << "start pose (" << x << ", " << y << ", " << ground_z << ") puts the robot inside the terrain";
+        msg << "start pose (" << x << ", " << y << ", " << ground_z
+            << ") puts the robot inside the terrain";
         invalidStart(msg.str());
       }
     }
   }
   if (robotInsideTerrain()) invalidStart("start pose puts the robot inside the terrain");
   const int steps = static_cast<int>(std::ceil(settings_.settle_time / settings_.step - 1e-9));
-  for (int i = 0; i < steps; ++i) step();
+  for (int i = 0; i < steps; ++i)
+    step();
   const Health h = health();
   if (!h.stable()) invalidStart("robot became unstable while settling at the start pose");
   if (chassisPose().translation().z() < base.translation().z() - 0.5) {
@@ -101,7 +105,9 @@ void Simulation::placeRobot(double x, double y, double ground_z, double yaw) {
   }
 }
 
-size_t Simulation::snapshotSize() const { return kHeader + kPerBody * vehicle_model_->bodies().size(); }
+size_t Simulation::snapshotSize() const {
+  return kHeader + kPerBody * vehicle_model_->bodies().size();
+}
 
 std::vector<double> Simulation::snapshot() const {
   std::vector<double> out(snapshotSize());
@@ -157,7 +163,8 @@ Eigen::Vector2d Simulation::trackSpeeds() const {
 }
 
 Eigen::Vector2d Simulation::achievedTrackSpeeds() const {
-  return Eigen::Vector2d(vehicle_model_->achievedTrackSpeed(0), vehicle_model_->achievedTrackSpeed(1));
+  return Eigen::Vector2d(vehicle_model_->achievedTrackSpeed(0),
+                         vehicle_model_->achievedTrackSpeed(1));
 }
 
 namespace {
@@ -185,7 +192,8 @@ void canonicaliseOrientation(dBodyID body) {
       for (int i = 0, rest = code; i < 4; ++i, rest /= width) {
         const int ulps = rest % width - radius;
         c[i] = q[i];
-        for (int u = 0; u < std::abs(ulps); ++u) c[i] = std::nextafter(c[i], ulps > 0 ? 2.0 : -2.0);
+        for (int u = 0; u < std::abs(ulps); ++u)
+          c[i] = std::nextafter(c[i], ulps > 0 ? 2.0 : -2.0);
       }
       if (setIfFixed(body, c)) return;
     }
@@ -198,18 +206,24 @@ void canonicaliseOrientation(dBodyID body) {
 void Simulation::step() {
   vehicle_model_->prepareStep();
   world_->step(static_cast<unsigned long>(std::llround(time_ / settings_.step)));
-  for (dBodyID body : vehicle_model_->bodies()) canonicaliseOrientation(body);
+  for (dBodyID body : vehicle_model_->bodies())
+    canonicaliseOrientation(body);
   time_ += settings_.step;
 }
 
 void Simulation::run(double seconds) {
   const int steps = static_cast<int>(std::llround(seconds / settings_.step));
-  for (int i = 0; i < steps; ++i) step();
+  for (int i = 0; i < steps; ++i)
+    step();
 }
 
-double Simulation::stepTime() const { return settings_.step; }
+double Simulation::stepTime() const {
+  return settings_.step;
+}
 
-int Simulation::lastStepContacts() const { return world_->lastStepContacts(); }
+int Simulation::lastStepContacts() const {
+  return world_->lastStepContacts();
+}
 
 Eigen::Isometry3d Simulation::chassisPose() const {
   Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
@@ -248,12 +262,15 @@ Health Simulation::health(const HealthLimits& limits) const {
     for (int i = 0; i < 4; ++i) {
       if (!std::isfinite(q[i])) h.non_finite = true;
     }
-    h.max_linear_speed = std::max(h.max_linear_speed, std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]));
+    h.max_linear_speed =
+        std::max(h.max_linear_speed, std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]));
     if (!vehicle_model_->isWheel(b)) {
-      h.max_angular_speed = std::max(h.max_angular_speed, std::sqrt(w[0] * w[0] + w[1] * w[1] + w[2] * w[2]));
+      h.max_angular_speed =
+          std::max(h.max_angular_speed, std::sqrt(w[0] * w[0] + w[1] * w[1] + w[2] * w[2]));
     }
   }
-  if (h.non_finite || h.max_linear_speed > limits.max_linear_speed || h.max_angular_speed > limits.max_angular_speed) {
+  if (h.non_finite || h.max_linear_speed > limits.max_linear_speed ||
+      h.max_angular_speed > limits.max_angular_speed) {
     h.exploding = !h.non_finite;
   }
   vehicle_model_->planarErrors(&h.max_planar_error, &h.max_planar_angle);

@@ -7,33 +7,38 @@ namespace {
 
 TrackPath pathOf(const VehicleParams& p) {
   std::vector<Eigen::Vector2d> centres;
-  for (const WheelParams& w : p.wheels) centres.emplace_back(w.x, w.z);
+  for (const WheelParams& w : p.wheels)
+    centres.emplace_back(w.x, w.z);
   return TrackPath(centres, p.pitchRadius());
 }
 
 double beltMass(const VehicleParams& p) {
   double mass = p.track.track_body_mass + p.track.element_count * p.track.element_mass;
-  for (const WheelParams& w : p.wheels) mass += w.mass;
+  for (const WheelParams& w : p.wheels)
+    mass += w.mass;
   return mass;
 }
 
 }  // namespace
 
-SurfaceTrackModel::SurfaceTrackModel(OdeWorld& world, OctreeTerrain& terrain, const VehicleParams& params)
+SurfaceTrackModel::SurfaceTrackModel(OdeWorld& world, OctreeTerrain& terrain,
+                                     const VehicleParams& params)
     : VehicleModel(world, terrain, params), path_(pathOf(params)) {
   const VehicleParams& p = params_;
   buildChassisAndFrames(beltMass(p), false);
   // Outer belt surface: pitch line plus half a plate plus the grousers.
   const double outer = p.pitchRadius() + 0.5 * p.track.element_thickness + p.track.grouser_height;
   const std::vector<int>& hull = path_.hull();
-  const Eigen::Matrix3d cyl_rot = Eigen::AngleAxisd(M_PI / 2.0, Eigen::Vector3d::UnitX()).toRotationMatrix();
+  const Eigen::Matrix3d cyl_rot =
+      Eigen::AngleAxisd(M_PI / 2.0, Eigen::Vector3d::UnitX()).toRotationMatrix();
   for (int side = 0; side < 2; ++side) {
     for (size_t i = 0; i < hull.size(); ++i) {
       const WheelParams& w = p.wheels[hull[i]];
       dGeomID cyl = addCylinder(frame_[side], outer, p.track.width);
       dMatrix3 r;
       for (int row = 0; row < 3; ++row) {
-        for (int col = 0; col < 3; ++col) r[row * 4 + col] = cyl_rot(row, col);
+        for (int col = 0; col < 3; ++col)
+          r[row * 4 + col] = cyl_rot(row, col);
         r[row * 4 + 3] = 0.0;
       }
       dGeomSetOffsetRotation(cyl, r);
@@ -50,7 +55,8 @@ SurfaceTrackModel::SurfaceTrackModel(OdeWorld& world, OctreeTerrain& terrain, co
       const Eigen::Matrix3d box_rot =
           Eigen::AngleAxisd(-std::atan2(d.y(), d.x()), Eigen::Vector3d::UnitY()).toRotationMatrix();
       for (int row = 0; row < 3; ++row) {
-        for (int col = 0; col < 3; ++col) r[row * 4 + col] = box_rot(row, col);
+        for (int col = 0; col < 3; ++col)
+          r[row * 4 + col] = box_rot(row, col);
         r[row * 4 + 3] = 0.0;
       }
       dGeomSetOffsetRotation(box, r);
@@ -75,7 +81,8 @@ void SurfaceTrackModel::prepareStep() {
       const int n = terrainContacts(g);
       for (int i = 0; i < n; ++i) {
         const dContactGeom& c = contact_buffer_[i];
-        const Eigen::Vector3d local = r.transpose() * (Eigen::Vector3d(c.pos[0], c.pos[1], c.pos[2]) - origin);
+        const Eigen::Vector3d local =
+            r.transpose() * (Eigen::Vector3d(c.pos[0], c.pos[1], c.pos[2]) - origin);
         const TrackPath::Sample s = path_.nearest(Eigen::Vector2d(local.x(), local.z()));
         // No slip of the belt: the body moves along the loop tangent at the track speed there.
         const Eigen::Vector3d tangent = r * Eigen::Vector3d(s.tangent.x(), 0.0, s.tangent.y());

@@ -23,19 +23,22 @@ double wrapPositive(double angle) {
 // Andrew's monotone chain; counter-clockwise, collinear points dropped.
 std::vector<int> convexHull(const std::vector<Eigen::Vector2d>& pts) {
   std::vector<int> idx(pts.size());
-  for (size_t i = 0; i < idx.size(); ++i) idx[i] = static_cast<int>(i);
+  for (size_t i = 0; i < idx.size(); ++i)
+    idx[i] = static_cast<int>(i);
   std::sort(idx.begin(), idx.end(), [&](int a, int b) {
     return pts[a].x() < pts[b].x() || (pts[a].x() == pts[b].x() && pts[a].y() < pts[b].y());
   });
   std::vector<int> hull(2 * idx.size());
   size_t k = 0;
   for (int i : idx) {
-    while (k >= 2 && cross(pts[hull[k - 2]], pts[hull[k - 1]], pts[i]) <= 1e-12) --k;
+    while (k >= 2 && cross(pts[hull[k - 2]], pts[hull[k - 1]], pts[i]) <= 1e-12)
+      --k;
     hull[k++] = i;
   }
   for (size_t j = idx.size() - 1, t = k + 1; j-- > 0;) {
     const int i = idx[j];
-    while (k >= t && cross(pts[hull[k - 2]], pts[hull[k - 1]], pts[i]) <= 1e-12) --k;
+    while (k >= t && cross(pts[hull[k - 2]], pts[hull[k - 1]], pts[i]) <= 1e-12)
+      --k;
     hull[k++] = i;
   }
   hull.resize(k > 1 ? k - 1 : k);
@@ -46,7 +49,8 @@ std::vector<int> convexHull(const std::vector<Eigen::Vector2d>& pts) {
 
 TrackPath::TrackPath(const std::vector<Eigen::Vector2d>& centres, double radius) : radius_(radius) {
   if (!(radius > 0.0) || centres.size() < 2) {
-    throw Error(Status::kInvalidInput, "track path needs at least two wheels and a positive radius");
+    throw Error(Status::kInvalidInput,
+                "track path needs at least two wheels and a positive radius");
   }
   hull_ = convexHull(centres);
   if (hull_.size() < 2) throw Error(Status::kInvalidInput, "track wheels coincide");
@@ -120,7 +124,8 @@ TrackPath::Sample TrackPath::nearest(const Eigen::Vector2d& p) const {
       }
     } else {
       const Eigen::Vector2d d = piece.b - piece.a;
-      ds = std::clamp((p - piece.a).dot(d) / std::max(d.squaredNorm(), 1e-18), 0.0, 1.0) * piece.len;
+      ds =
+          std::clamp((p - piece.a).dot(d) / std::max(d.squaredNorm(), 1e-18), 0.0, 1.0) * piece.len;
     }
     const Sample s = samplePiece(piece, ds);
     const double dist = (s.point - p).squaredNorm();
@@ -160,7 +165,8 @@ std::vector<Eigen::Vector2d> TrackPath::chainHinges(int n, double* pitch) const 
   walk(p, &stations);
   std::vector<Eigen::Vector2d> hinges;
   hinges.reserve(n);
-  for (double s : stations) hinges.push_back(at(s).point);
+  for (double s : stations)
+    hinges.push_back(at(s).point);
   if (pitch) *pitch = p;
   return hinges;
 }

@@ -6,12 +6,15 @@
 
 namespace tracked_planner::physics {
 
-std::string toString(ModelType model) { return model == ModelType::kChain ? "chain" : "surface"; }
+std::string toString(ModelType model) {
+  return model == ModelType::kChain ? "chain" : "surface";
+}
 
 ModelType modelTypeFromString(const std::string& word) {
   if (word == "chain") return ModelType::kChain;
   if (word == "surface") return ModelType::kSurface;
-  throw Error(Status::kInvalidInput, "unknown track model '" + word + "' (expected chain or surface)");
+  throw Error(Status::kInvalidInput,
+              "unknown track model '" + word + "' (expected chain or surface)");
 }
 
 Eigen::Matrix3d bodyRotation(dBodyID body) {
@@ -46,7 +49,8 @@ dBodyID VehicleModel::addBody(const Eigen::Isometry3d& pose, const dMass& m) {
   return body;
 }
 
-dGeomID VehicleModel::addBox(dBodyID body, const Eigen::Vector3d& size, const Eigen::Vector3d& offset) {
+dGeomID VehicleModel::addBox(dBodyID body, const Eigen::Vector3d& size,
+                             const Eigen::Vector3d& offset) {
   dGeomID geom = dCreateBox(world_.space(), size.x(), size.y(), size.z());
   dGeomSetBody(geom, body);
   if (!offset.isZero()) dGeomSetOffsetPosition(geom, offset.x(), offset.y(), offset.z());
@@ -85,8 +89,9 @@ void VehicleModel::buildChassisAndFrames(double frame_mass, bool merge_frames) {
     m.c[0] = m.c[1] = m.c[2] = 0.0;
   }
   chassis_ = addBody(Eigen::Isometry3d::Identity(), m);
-  chassis_geom_ = addBox(chassis_, Eigen::Vector3d(p.chassis_length, p.chassis_width, p.chassis_height),
-                         Eigen::Vector3d(0.0, 0.0, p.chassis_z));
+  chassis_geom_ =
+      addBox(chassis_, Eigen::Vector3d(p.chassis_length, p.chassis_width, p.chassis_height),
+             Eigen::Vector3d(0.0, 0.0, p.chassis_z));
   for (int side = 0; side < 2; ++side) {
     if (merge_frames) {
       frame_[side] = chassis_;

@@ -26,9 +26,12 @@ void requirePositive(double value, const char* name) {
 
 std::string toString(WheelRole role) {
   switch (role) {
-    case WheelRole::kSprocket: return "sprocket";
-    case WheelRole::kIdler: return "idler";
-    case WheelRole::kRoadWheel: return "road_wheel";
+    case WheelRole::kSprocket:
+      return "sprocket";
+    case WheelRole::kIdler:
+      return "idler";
+    case WheelRole::kRoadWheel:
+      return "road_wheel";
   }
   return "road_wheel";
 }
@@ -39,7 +42,8 @@ double VehicleParams::pitchRadius() const {
 
 double VehicleParams::groundOffset() const {
   double min_z = std::numeric_limits<double>::infinity();
-  for (const WheelParams& w : wheels) min_z = std::min(min_z, w.z);
+  for (const WheelParams& w : wheels)
+    min_z = std::min(min_z, w.z);
   return -min_z + pitchRadius() + 0.5 * track.element_thickness + track.grouser_height;
 }
 
@@ -50,7 +54,8 @@ double VehicleParams::trackHeight() const {
     min_z = std::min(min_z, w.z);
     max_z = std::max(max_z, w.z);
   }
-  return max_z - min_z + 2.0 * (pitchRadius() + 0.5 * track.element_thickness + track.grouser_height);
+  return max_z - min_z +
+         2.0 * (pitchRadius() + 0.5 * track.element_thickness + track.grouser_height);
 }
 
 void validateVehicleParams(const VehicleParams& p) {
@@ -65,7 +70,8 @@ void validateVehicleParams(const VehicleParams& p) {
     fail("track element_count must be in [4, 1000] (got " + std::to_string(t.element_count) + ")");
   }
   requirePositive(t.element_thickness, "track element_thickness");
-  if (!std::isfinite(t.grouser_height) || t.grouser_height < 0.0) fail("grouser_height must be >= 0");
+  if (!std::isfinite(t.grouser_height) || t.grouser_height < 0.0)
+    fail("grouser_height must be >= 0");
   requirePositive(t.grouser_thickness, "track grouser_thickness");
   requirePositive(t.width, "track width");
   requirePositive(t.element_mass, "track element_mass");
@@ -73,12 +79,14 @@ void validateVehicleParams(const VehicleParams& p) {
   requirePositive(t.max_speed, "track max_speed");
   requirePositive(t.max_torque, "track max_torque");
   if (!std::isfinite(t.tension) || t.tension < 0.0) fail("track tension must be >= 0");
-  if (!std::isfinite(t.max_acceleration) || t.max_acceleration < 0.0) fail("track max_acceleration must be >= 0");
+  if (!std::isfinite(t.max_acceleration) || t.max_acceleration < 0.0)
+    fail("track max_acceleration must be >= 0");
   if (!std::isfinite(t.max_backbend) || t.max_backbend < 0.0 || t.max_backbend > 1.5) {
     fail("track max_backbend must be in [0, 1.5] rad");
   }
   requirePositive(t.tensioner_stiffness, "track tensioner_stiffness");
-  if (!std::isfinite(t.tensioner_damping) || t.tensioner_damping < 0.0) fail("track tensioner_damping must be >= 0");
+  if (!std::isfinite(t.tensioner_damping) || t.tensioner_damping < 0.0)
+    fail("track tensioner_damping must be >= 0");
   if (!std::isfinite(t.element_length) || t.element_length < 0.0) {
     fail("track element_length must be >= 0 (0 = automatic)");
   }
@@ -101,11 +109,13 @@ void validateVehicleParams(const VehicleParams& p) {
     sprockets += w.role == WheelRole::kSprocket;
     idlers += w.role == WheelRole::kIdler;
   }
-  if (sprockets != 1) fail("a track needs exactly one sprocket (got " + std::to_string(sprockets) + ")");
+  if (sprockets != 1)
+    fail("a track needs exactly one sprocket (got " + std::to_string(sprockets) + ")");
   if (idlers < 1) fail("a track needs at least one idler");
   const double radius = p.wheels.front().radius;
   std::vector<Eigen::Vector2d> centres;
-  for (const WheelParams& w : p.wheels) centres.emplace_back(w.x, w.z);
+  for (const WheelParams& w : p.wheels)
+    centres.emplace_back(w.x, w.z);
   const TrackPath path(centres, p.pitchRadius());
   for (size_t i = 0; i < centres.size(); ++i) {
     for (size_t j = i + 1; j < centres.size(); ++j) {
@@ -117,11 +127,12 @@ void validateVehicleParams(const VehicleParams& p) {
   if (length > 2.0 * M_PI * radius) fail("element longer than the wheel circumference");
   if (length > pitch * 1.0001) {
     std::ostringstream msg;
-    msg << "element_length " << length << " exceeds the chain pitch " << pitch
-        << " (track loop " << path.length() << " m / " << t.element_count << " elements)";
+    msg << "element_length " << length << " exceeds the chain pitch " << pitch << " (track loop "
+        << path.length() << " m / " << t.element_count << " elements)";
     fail(msg.str());
   }
-  if (pitch > 1.2 * p.pitchRadius()) fail("too few elements: the chain pitch is too long to wrap the wheels");
+  if (pitch > 1.2 * p.pitchRadius())
+    fail("too few elements: the chain pitch is too long to wrap the wheels");
   if (t.grouser_thickness > length) fail("grouser_thickness exceeds the element length");
 }
 

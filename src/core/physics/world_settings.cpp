@@ -15,7 +15,8 @@ void check(bool ok, const std::string& what) {
 void checkMaterial(const ContactMaterial& m, const std::string& name) {
   check(std::isfinite(m.mu) && m.mu >= 0.0, name + ".mu must be >= 0");
   check(std::isfinite(m.mu2) && m.mu2 >= 0.0, name + ".mu2 must be >= 0");
-  check(std::isfinite(m.soft_erp) && m.soft_erp > 0.0 && m.soft_erp <= 1.0, name + ".soft_erp must be in (0, 1]");
+  check(std::isfinite(m.soft_erp) && m.soft_erp > 0.0 && m.soft_erp <= 1.0,
+        name + ".soft_erp must be in (0, 1]");
   check(std::isfinite(m.soft_cfm) && m.soft_cfm >= 0.0, name + ".soft_cfm must be >= 0");
   check(std::isfinite(m.slip1) && m.slip1 >= 0.0, name + ".slip1 must be >= 0");
 }
@@ -29,8 +30,10 @@ void validateWorldSettings(const WorldSettings& s) {
   check(std::isfinite(s.cfm) && s.cfm >= 0.0, "cfm must be >= 0");
   check(std::isfinite(s.gravity), "gravity must be finite");
   check(std::isfinite(s.surface_layer) && s.surface_layer >= 0.0, "surface_layer must be >= 0");
-  check(std::isfinite(s.max_correcting_vel) && s.max_correcting_vel > 0.0, "max_correcting_vel must be > 0");
-  check(s.max_contacts_per_geom >= 1 && s.max_contacts_per_geom <= 64, "max_contacts_per_geom must be in [1, 64]");
+  check(std::isfinite(s.max_correcting_vel) && s.max_correcting_vel > 0.0,
+        "max_correcting_vel must be > 0");
+  check(s.max_contacts_per_geom >= 1 && s.max_contacts_per_geom <= 64,
+        "max_contacts_per_geom must be in [1, 64]");
   check(std::isfinite(s.settle_time) && s.settle_time >= 0.0, "settle_time must be >= 0");
   checkMaterial(s.track_terrain, "track_terrain");
   check(std::isfinite(s.belt_slip) && s.belt_slip >= 0.0, "belt_slip must be >= 0");

@@ -14,7 +14,8 @@ struct Outcome {
   bool upright = true;
 };
 
-Outcome driveAt(const std::string& spec, double speed, double seconds, ModelType model = ModelType::kChain) {
+Outcome driveAt(const std::string& spec, double speed, double seconds,
+                ModelType model = ModelType::kChain) {
   Simulation sim(test::world(spec), VehicleParams(), model);
   sim.placeRobot(1.2, 0.0, 0.0, 0.0);
   sim.setTrackSpeeds(speed, speed);
@@ -26,7 +27,8 @@ Outcome driveAt(const std::string& spec, double speed, double seconds, ModelType
   }
   out.x = sim.chassisPose().translation().x();
   out.z = sim.chassisPose().translation().z();
-  std::printf("%s: chassis at x %.2f z %.2f, upright %d\n", spec.c_str(), out.x, out.z, out.upright);
+  std::printf("%s: chassis at x %.2f z %.2f, upright %d\n", spec.c_str(), out.x, out.z,
+              out.upright);
   return out;
 }
 

@@ -10,7 +10,8 @@ namespace {
 std::vector<double> runFrom(Simulation& sim, const std::vector<double>& start, int steps) {
   sim.restore(start.data());
   sim.setTrackSpeeds(0.45, 0.25);
-  for (int i = 0; i < steps; ++i) sim.step();
+  for (int i = 0; i < steps; ++i)
+    sim.step();
   return sim.snapshot();
 }
 
@@ -39,7 +40,8 @@ TEST_P(Determinism, SameSnapshotAndControlGiveIdenticalResults) {
   EXPECT_NE(0, std::memcmp(start.data(), first.data(), start.size() * sizeof(double)));
 }
 
-INSTANTIATE_TEST_SUITE_P(Models, Determinism, ::testing::Values(ModelType::kChain, ModelType::kSurface),
+INSTANTIATE_TEST_SUITE_P(Models, Determinism,
+                         ::testing::Values(ModelType::kChain, ModelType::kSurface),
                          [](const auto& info) { return toString(info.param); });
 
 }  // namespace

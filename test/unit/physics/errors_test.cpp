@@ -24,16 +24,17 @@ TEST(Errors, BadVehicleParameters) {
     VehicleParams p;
     edit(p);
     expectStatus(Status::kInvalidInput, [&] { validateVehicleParams(p); });
-    expectStatus(Status::kInvalidInput, [&] { Simulation(test::world("flat"), p, ModelType::kChain); });
+    expectStatus(Status::kInvalidInput,
+                 [&] { Simulation(test::world("flat"), p, ModelType::kChain); });
   };
   bad([](VehicleParams& p) { p.track.element_count = 0; });
   bad([](VehicleParams& p) { p.wheels[0].radius = -0.08; });
-  bad([](VehicleParams& p) { p.track.element_length = 0.6; });  // longer than the circumference
+  bad([](VehicleParams& p) { p.track.element_length = 0.6; });   // longer than the circumference
   bad([](VehicleParams& p) { p.track.element_length = 0.06; });  // longer than the pitch
   bad([](VehicleParams& p) { p.track.element_count = 8; });      // pitch too long to wrap a wheel
   bad([](VehicleParams& p) { p.chassis_mass = std::nan(""); });
-  bad([](VehicleParams& p) { p.wheels.pop_back(); });           // no idler
-  bad([](VehicleParams& p) { p.track_y = 0.1; });               // tracks inside the chassis
+  bad([](VehicleParams& p) { p.wheels.pop_back(); });  // no idler
+  bad([](VehicleParams& p) { p.track_y = 0.1; });      // tracks inside the chassis
   EXPECT_NO_THROW(validateVehicleParams(VehicleParams()));
 }
 
@@ -43,13 +44,16 @@ TEST(Errors, BadWorldSettings) {
   expectStatus(Status::kInvalidInput, [&] { validateWorldSettings(s); });
   s = WorldSettings();
   s.track_terrain.mu = -1.0;
-  expectStatus(Status::kInvalidInput, [&] { Simulation(test::world("flat"), VehicleParams(), ModelType::kSurface, s); });
+  expectStatus(Status::kInvalidInput,
+               [&] { Simulation(test::world("flat"), VehicleParams(), ModelType::kSurface, s); });
 }
 
 TEST(Errors, StartInsideTheTerrainOrOffTheMap) {
   Simulation sim(test::world("step:h=0.5"), VehicleParams(), ModelType::kChain);
-  expectStatus(Status::kInvalidStart, [&] { sim.placeRobot(2.3, 0.0, 0.0, 0.0); });  // inside the step
-  expectStatus(Status::kInvalidStart, [&] { sim.placeRobot(0.0, 0.0, -0.3, 0.0); });  // under the ground
+  expectStatus(Status::kInvalidStart,
+               [&] { sim.placeRobot(2.3, 0.0, 0.0, 0.0); });  // inside the step
+  expectStatus(Status::kInvalidStart,
+               [&] { sim.placeRobot(0.0, 0.0, -0.3, 0.0); });  // under the ground
   expectStatus(Status::kInvalidStart, [&] { sim.placeRobot(50.0, 0.0, 0.0, 0.0); });  // off the map
   expectStatus(Status::kInvalidStart, [&] { sim.placeRobot(std::nan(""), 0.0, 0.0, 0.0); });
   EXPECT_NO_THROW(sim.placeRobot(0.0, 0.0, 0.0, 0.0));
@@ -57,7 +61,8 @@ TEST(Errors, StartInsideTheTerrainOrOffTheMap) {
 }
 
 TEST(Errors, NullMapAndUnknownModel) {
-  expectStatus(Status::kInvalidInput, [] { Simulation(nullptr, VehicleParams(), ModelType::kChain); });
+  expectStatus(Status::kInvalidInput,
+               [] { Simulation(nullptr, VehicleParams(), ModelType::kChain); });
   expectStatus(Status::kInvalidInput, [] { modelTypeFromString("tank"); });
   EXPECT_EQ(modelTypeFromString("surface"), ModelType::kSurface);
 }

@@ -4,8 +4,8 @@
 #include <memory>
 #include <string>
 
-#include <Eigen/Geometry>
 #include <octomap/OcTree.h>
+#include <Eigen/Geometry>
 
 #include "tracked_planner/physics/simulation.h"
 #include "tracked_planner/terrain/builtin_worlds.h"
@@ -13,7 +13,8 @@
 namespace tracked_planner::physics::test {
 
 /// Builtin world at 5 cm, shared read-only.
-inline std::shared_ptr<const octomap::OcTree> world(const std::string& spec, double resolution = 0.05) {
+inline std::shared_ptr<const octomap::OcTree> world(const std::string& spec,
+                                                    double resolution = 0.05) {
   return terrain::makeBuiltinWorld(spec, resolution).tree;
 }
 
@@ -24,6 +25,8 @@ inline double yawOf(const Eigen::Isometry3d& pose) {
 }
 
 /// Wraps an angle into (-pi, pi].
-inline double wrapAngle(double a) { return std::atan2(std::sin(a), std::cos(a)); }
+inline double wrapAngle(double a) {
+  return std::atan2(std::sin(a), std::cos(a));
+}
 
 }  // namespace tracked_planner::physics::test

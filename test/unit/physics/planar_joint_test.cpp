@@ -31,8 +31,9 @@ BodyState randomState(std::mt19937& rng) {
 void advance(const BodyState& s, double h, Eigen::Vector3d* p, Eigen::Matrix3d* r) {
   *p = s.p + h * s.v;
   const double angle = s.w.norm() * h;
-  const Eigen::Matrix3d spin =
-      angle != 0.0 ? Eigen::AngleAxisd(angle, s.w.normalized()).toRotationMatrix() : Eigen::Matrix3d::Identity();
+  const Eigen::Matrix3d spin = angle != 0.0
+                                   ? Eigen::AngleAxisd(angle, s.w.normalized()).toRotationMatrix()
+                                   : Eigen::Matrix3d::Identity();
   *r = spin * s.q.toRotationMatrix();
 }
 
@@ -64,7 +65,9 @@ TEST(PlanarJoint, TranslationalRowIsTheDerivativeOfTheOffset) {
     const Eigen::Vector3d n_local = Eigen::Vector3d(u(rng), u(rng), u(rng)).normalized();
     const Eigen::Vector3d a_local(u(rng), u(rng), u(rng));
     const double h = 1e-6;
-    const double dc = (planeOffset(b1, b2, n_local, a_local, h) - planeOffset(b1, b2, n_local, a_local, -h)) / (2 * h);
+    const double dc =
+        (planeOffset(b1, b2, n_local, a_local, h) - planeOffset(b1, b2, n_local, a_local, -h)) /
+        (2 * h);
     const Eigen::Vector3d n = b2.q.toRotationMatrix() * n_local;
     const PlanarJoint::Row row = PlanarJoint::translationalRow(b1.p, b2.p, n, 0.0, 0.0);
     // DESIGN.md's row: J1l = -n, J1a = 0, J2l = n, J2a = n x (p2 - p1), so J v = -dc/dt.
@@ -73,9 +76,11 @@ TEST(PlanarJoint, TranslationalRowIsTheDerivativeOfTheOffset) {
     const double jv = row.J.dot(velocities(b1, b2));
     const double rel = std::abs(jv + dc) / std::max(1.0, std::abs(dc));
     worst = std::max(worst, rel);
-    ASSERT_LT(rel, 1e-6) << "seed " << seed << " trial " << trial << " Jv " << jv << " dc/dt " << dc;
+    ASSERT_LT(rel, 1e-6) << "seed " << seed << " trial " << trial << " Jv " << jv << " dc/dt "
+                         << dc;
   }
-  std::printf("planar translational row: worst relative error %.2e over 200 random states\n", worst);
+  std::printf("planar translational row: worst relative error %.2e over 200 random states\n",
+              worst);
 }
 
 TEST(PlanarJoint, RotationalRowsAreTheDerivativeOfTheMisalignment) {
@@ -159,8 +164,10 @@ TEST(PlanarJoint, OdeSolvesTheRowsInTheStep) {
     dJointGetAMotorAxis(joint.motor(), 0, ua);
     dJointGetAMotorAxis(joint.motor(), 1, wa);
     const PlanarJoint::Row t = PlanarJoint::translationalRow(p1, p2, n, c, erp / h);
-    const PlanarJoint::Row r0 = PlanarJoint::rotationalRow(Eigen::Vector3d(ua[0], ua[1], ua[2]), a1, n, erp / h);
-    const PlanarJoint::Row r1row = PlanarJoint::rotationalRow(Eigen::Vector3d(wa[0], wa[1], wa[2]), a1, n, erp / h);
+    const PlanarJoint::Row r0 =
+        PlanarJoint::rotationalRow(Eigen::Vector3d(ua[0], ua[1], ua[2]), a1, n, erp / h);
+    const PlanarJoint::Row r1row =
+        PlanarJoint::rotationalRow(Eigen::Vector3d(wa[0], wa[1], wa[2]), a1, n, erp / h);
     dWorldQuickStep(world, h);
     Eigen::Matrix<double, 12, 1> v;
     const dReal* l1 = dBodyGetLinearVel(body[0]);
@@ -189,7 +196,8 @@ TEST(PlanarJoint, ElementsStayOnTheirPlaneDrivingCircles) {
     worst_hinge = std::max(worst_hinge, h.max_hinge_error);
     ASSERT_TRUE(h.stable()) << "step " << i;
   }
-  std::printf("circles 60 s: max planar error %.3e m, max hinge error %.3e m\n", worst, worst_hinge);
+  std::printf("circles 60 s: max planar error %.3e m, max hinge error %.3e m\n", worst,
+              worst_hinge);
   EXPECT_LT(worst, 1e-3);
 }
 

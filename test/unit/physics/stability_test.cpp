@@ -25,7 +25,8 @@ TEST(Stability, TenMinutesOfRandomControlsOnRubble) {
       t += sim.stepTime();
       const Health h = sim.health();
       ASSERT_FALSE(h.non_finite) << "seed " << seed << " t " << t;
-      ASSERT_FALSE(h.exploding) << "seed " << seed << " t " << t << " speed " << h.max_linear_speed;
+      ASSERT_FALSE(h.exploding) << "seed " << seed << " t " << t << " speed " << h.max_linear_speed
+                                << " spin " << h.max_angular_speed;
       ASSERT_LT(h.max_planar_error, 0.01) << "seed " << seed << " t " << t;
       ASSERT_LT(h.max_hinge_error, 0.05) << "seed " << seed << " t " << t;
       ASSERT_FALSE(sim.robotInsideTerrain()) << "seed " << seed << " t " << t;
@@ -46,8 +47,8 @@ TEST(Stability, TenMinutesOfRandomControlsOnRubble) {
       t += std::abs(turn) / 0.5 + 2.0;
     }
   }
-  std::printf("rubble 600 s: worst planar %.2e m, hinge %.2e m, body speed %.2f m/s\n", worst_planar,
-              worst_hinge, worst_speed);
+  std::printf("rubble 600 s: worst planar %.2e m, hinge %.2e m, body speed %.2f m/s\n",
+              worst_planar, worst_hinge, worst_speed);
 }
 
 }  // namespace

@@ -25,8 +25,8 @@ TEST(ChainModel, TurnInPlace) {
     }
   }
   const double drift = (sim.chassisPose().translation().head<2>() - centre).norm();
-  std::printf("turn in place: %.2f rad in %.2f s (%.3f rad/s), centre drift %.4f m\n", turned, seconds,
-              turned / seconds, drift);
+  std::printf("turn in place: %.2f rad in %.2f s (%.3f rad/s), centre drift %.4f m\n", turned,
+              seconds, turned / seconds, drift);
   ASSERT_GE(turned, 2.0 * M_PI) << "less than one revolution in 60 s";
   EXPECT_LT(drift, 0.1);
 }
