@@ -9,9 +9,9 @@ namespace tracked_planner::traversability {
 
 /// @brief A horizontal offset between columns, with its metric length.
 struct ColumnOffset {
-  int dx = 0;
-  int dy = 0;
-  double distance = 0.0;
+  int dx = 0;             ///< @brief Columns along x.
+  int dy = 0;             ///< @brief Columns along y.
+  double distance = 0.0;  ///< @brief Metric length (m).
 };
 
 /// @brief All column offsets whose centre distance is at most `radius` (m), (0, 0) included.

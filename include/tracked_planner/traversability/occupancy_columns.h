@@ -10,8 +10,8 @@ namespace tracked_planner::traversability {
 
 /// @brief Vertically consecutive occupied voxels of one column, as z keys (inclusive).
 struct OccupiedRun {
-  uint16_t lo = 0;
-  uint16_t hi = 0;
+  uint16_t lo = 0;  ///< @brief z key of the lowest voxel.
+  uint16_t hi = 0;  ///< @brief z key of the highest voxel.
 };
 
 /// @brief The octree's occupied voxels as sorted vertical runs on a dense (x, y) column grid.

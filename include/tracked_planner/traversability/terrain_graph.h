@@ -15,9 +15,9 @@ namespace tracked_planner::traversability {
 
 /// @brief An undirected weighted edge (u, v, weight >= 0).
 struct WeightedEdge {
-  uint32_t u = 0;
-  uint32_t v = 0;
-  double weight = 0.0;
+  uint32_t u = 0;       ///< @brief One end.
+  uint32_t v = 0;       ///< @brief The other end.
+  double weight = 0.0;  ///< @brief Non-negative weight.
 };
 
 /// @brief Undirected weighted graph stored as a Boost.Graph compressed sparse row graph with
