@@ -147,10 +147,15 @@ void BM_Dijkstra(benchmark::State& state, const std::string& name) {
     seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     benchmark::DoNotOptimize(labels.data());
   }
-  const double n = static_cast<double>(state.iterations());
-  state.counters["us_per_vertex"] = 1e6 * seconds / n / static_cast<double>(graph.numVertices());
-  state.counters["us_per_reached"] =
-      1e6 * seconds / n / static_cast<double>(w->heuristic->numReachable());
+  // CPU time per vertex (rate counters use CPU time; robust to other load on the machine),
+  // and the wall-clock figure next to it.
+  const auto per = benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert;
+  const double vertices = static_cast<double>(graph.numVertices());
+  const double reached = static_cast<double>(w->heuristic->numReachable());
+  state.counters["cpu_s_per_vertex"] = benchmark::Counter(vertices, per);
+  state.counters["cpu_s_per_reached"] = benchmark::Counter(reached, per);
+  state.counters["wall_us_per_vertex"] =
+      1e6 * seconds / static_cast<double>(state.iterations()) / vertices;
   state.counters["vertices"] = static_cast<double>(graph.numVertices());
   state.counters["reached"] = static_cast<double>(w->heuristic->numReachable());
 }
