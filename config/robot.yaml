@@ -34,5 +34,6 @@ world:
   materials:                 # mu along the track (fdir1), mu2 across
     track_terrain: {mu: 0.8, mu2: 0.6, soft_erp: 0.8, soft_cfm: 1.0e-5}
     wheel_track: {mu: 1.2, mu2: 1.2, soft_erp: 0.8, soft_cfm: 1.0e-6}
+    sprocket_link: {mu: 3.0, mu2: 3.0, soft_erp: 0.8, soft_cfm: 1.0e-6}  # stands in for the teeth
     chassis_terrain: {mu: 0.5, mu2: 0.5, soft_erp: 0.2, soft_cfm: 1.0e-5}
     default: {mu: 0.6, mu2: 0.6, soft_erp: 0.2, soft_cfm: 1.0e-5}

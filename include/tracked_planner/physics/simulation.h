@@ -41,6 +41,14 @@ class Simulation {
   /// the robot finds no ground / becomes unstable while settling.
   void placeRobot(double x, double y, double ground_z, double yaw);
 
+  /// @brief Doubles before the first body in a snapshot.
+  static constexpr size_t kSnapshotHeader = 5;
+  /// @brief Doubles per body in a snapshot.
+  static constexpr size_t kSnapshotPerBody = 13;
+  /// @brief Offset of the chassis position in a snapshot (the chassis is body 0; its
+  /// quaternion w, x, y, z follows at +3).
+  static constexpr size_t kSnapshotChassis = kSnapshotHeader;
+
   /// @brief Doubles per snapshot (fixed for the model).
   size_t snapshotSize() const;
   /// @brief The full state.

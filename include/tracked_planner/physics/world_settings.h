@@ -29,6 +29,9 @@ struct WorldSettings {
   ContactMaterial track_terrain{0.8, 0.6, 0.8, 1e-5};
   /// Wheels against the track elements (the sprocket drives the chain through it).
   ContactMaterial wheel_track{1.2, 1.2, 0.8, 1e-6};
+  /// Sprocket against the links: stands in for the teeth. Unbounded friction (dInfinity) was
+  /// tried and glued lifting links to the sprocket, stretching the chain in pivot turns.
+  ContactMaterial sprocket_link{3.0, 3.0, 0.8, 1e-6};
   /// Chassis against the terrain.
   ContactMaterial chassis_terrain{0.5, 0.5, 0.2, 1e-5};
   /// Surface model: longitudinal force-dependent slip of the belt (m/s per N), calibrated so

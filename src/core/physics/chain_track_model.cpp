@@ -163,8 +163,6 @@ void ChainTrackModel::prepareStep() {
   chassis_contact_ = chassis_hits > 0;
   addTerrainContacts(chassis_hits, chassis_, ws.chassis_terrain, nullptr);
   wheel_contact_ = false;
-  ContactMaterial tooth_material = ws.wheel_track;
-  tooth_material.mu = tooth_material.mu2 = dInfinity;
   for (size_t k = 0; k < wheels_[0].size(); ++k) {
     for (int side = 0; side < 2; ++side) {
       const Wheel& w = wheels_[side][k];
@@ -191,9 +189,9 @@ void ChainTrackModel::prepareStep() {
       for (const Wheel& w : wheels_[side]) {
         if (!aabbOverlap(w.geom, e.plate)) continue;
         const int n = dCollide(w.geom, e.plate, 4, contact_buffer_.data(), sizeof(dContactGeom));
-        // The sprocket's teeth engage the links: no slip while in contact (unbounded friction);
-        // idlers and road wheels roll on the links with ordinary friction.
-        const ContactMaterial& m = w.role == WheelRole::kSprocket ? tooth_material : ws.wheel_track;
+        // The sprocket's teeth engage the links (high friction proportional to the contact
+        // force, so a link lifting off is released); idlers and road wheels roll on them.
+        const ContactMaterial& m = w.role == WheelRole::kSprocket ? ws.sprocket_link : ws.wheel_track;
         for (int c = 0; c < n; ++c)
           world_.addContact(contact_buffer_[c], w.body, e.body, m);
       }

@@ -188,6 +188,7 @@ RobotConfig loadRobotConfig(const std::string& yaml_path, const std::string& urd
     Reader m(w.child("materials"), "world.materials");
     readMaterial(m.child("track_terrain"), "world.materials.track_terrain", &s.track_terrain);
     readMaterial(m.child("wheel_track"), "world.materials.wheel_track", &s.wheel_track);
+    readMaterial(m.child("sprocket_link"), "world.materials.sprocket_link", &s.sprocket_link);
     readMaterial(m.child("chassis_terrain"), "world.materials.chassis_terrain", &s.chassis_terrain);
     readMaterial(m.child("default"), "world.materials.default", &s.default_material);
     m.finish();

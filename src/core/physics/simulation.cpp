@@ -13,8 +13,8 @@
 namespace tracked_planner::physics {
 namespace {
 
-constexpr size_t kHeader = 5;
-constexpr size_t kPerBody = 13;
+constexpr size_t kHeader = Simulation::kSnapshotHeader;
+constexpr size_t kPerBody = Simulation::kSnapshotPerBody;
 
 [[noreturn]] void invalidStart(const std::string& what) {
   throw Error(Status::kInvalidStart, what);

@@ -38,6 +38,7 @@ void validateWorldSettings(const WorldSettings& s) {
   checkMaterial(s.track_terrain, "track_terrain");
   check(std::isfinite(s.belt_slip) && s.belt_slip >= 0.0, "belt_slip must be >= 0");
   checkMaterial(s.wheel_track, "wheel_track");
+  checkMaterial(s.sprocket_link, "sprocket_link");
   checkMaterial(s.chassis_terrain, "chassis_terrain");
   checkMaterial(s.default_material, "default");
 }
