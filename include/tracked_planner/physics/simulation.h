@@ -81,8 +81,11 @@ class Simulation {
   Eigen::Vector3d chassisAngularVelocity() const;
   /// @brief Validity signals of the current state.
   Health health(const HealthLimits& limits = HealthLimits()) const;
-  /// @brief True if some robot body origin lies inside an occupied voxel.
+  /// @brief True if the chassis or a wheel centre lies inside an occupied voxel.
   bool robotInsideTerrain() const;
+  /// @brief Number of track links whose origin lies inside an occupied voxel (a link pressed
+  /// more than half its plate plus grouser into the ground).
+  int linksInsideTerrain() const;
 
   /// @brief The model type.
   ModelType model() const { return model_type_; }

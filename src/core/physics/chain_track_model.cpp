@@ -191,7 +191,8 @@ void ChainTrackModel::prepareStep() {
         const int n = dCollide(w.geom, e.plate, 4, contact_buffer_.data(), sizeof(dContactGeom));
         // The sprocket's teeth engage the links (high friction proportional to the contact
         // force, so a link lifting off is released); idlers and road wheels roll on them.
-        const ContactMaterial& m = w.role == WheelRole::kSprocket ? ws.sprocket_link : ws.wheel_track;
+        const ContactMaterial& m =
+            w.role == WheelRole::kSprocket ? ws.sprocket_link : ws.wheel_track;
         for (int c = 0; c < n; ++c)
           world_.addContact(contact_buffer_[c], w.body, e.body, m);
       }

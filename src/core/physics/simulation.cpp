@@ -280,9 +280,19 @@ Health Simulation::health(const HealthLimits& limits) const {
 
 bool Simulation::robotInsideTerrain() const {
   for (dBodyID b : vehicle_model_->bodies()) {
-    if (terrain_->occupied(bodyPosition(b))) return true;
+    const bool major = b == vehicle_model_->chassis() || vehicle_model_->isWheel(b);
+    if (major && terrain_->occupied(bodyPosition(b))) return true;
   }
   return false;
+}
+
+int Simulation::linksInsideTerrain() const {
+  int count = 0;
+  for (dBodyID b : vehicle_model_->bodies()) {
+    const bool major = b == vehicle_model_->chassis() || vehicle_model_->isWheel(b);
+    if (!major && terrain_->occupied(bodyPosition(b))) ++count;
+  }
+  return count;
 }
 
 }  // namespace tracked_planner::physics

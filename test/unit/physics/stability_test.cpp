@@ -16,6 +16,7 @@ TEST(Stability, TenMinutesOfRandomControlsOnRubble) {
   Simulation sim(test::world("rubble"), VehicleParams(), ModelType::kChain);
   sim.placeRobot(0.5, 0.0, 0.0, 0.0);
   double worst_planar = 0.0, worst_hinge = 0.0, worst_speed = 0.0;
+  int worst_links_inside = 0;
   double t = 0.0;
   while (t < 600.0) {
     sim.setTrackSpeeds(speed(rng), speed(rng));
@@ -30,13 +31,16 @@ TEST(Stability, TenMinutesOfRandomControlsOnRubble) {
       ASSERT_LT(h.max_planar_error, 0.01) << "seed " << seed << " t " << t;
       ASSERT_LT(h.max_hinge_error, 0.05) << "seed " << seed << " t " << t;
       ASSERT_FALSE(sim.robotInsideTerrain()) << "seed " << seed << " t " << t;
+      worst_links_inside = std::max(worst_links_inside, sim.linksInsideTerrain());
       worst_planar = std::max(worst_planar, h.max_planar_error);
       worst_hinge = std::max(worst_hinge, h.max_hinge_error);
       worst_speed = std::max(worst_speed, h.max_linear_speed);
+      const Eigen::Vector3d q = sim.chassisPose().translation();
+      if (q.x() < 1.0 || q.x() > 5.5 || std::abs(q.y()) > 2.5) break;  // steer back below
     }
     // Keep the robot on the map: turn back towards the rubble field when it strays.
     const Eigen::Vector3d p = sim.chassisPose().translation();
-    if (p.x() < 1.0 || p.x() > 5.5 || std::abs(p.y()) > 3.0) {
+    if (p.x() < 1.0 || p.x() > 5.5 || std::abs(p.y()) > 2.5) {
       const double yaw = test::yawOf(sim.chassisPose());
       const double want = std::atan2(-p.y(), 3.0 - p.x());
       const double turn = test::wrapAngle(want - yaw);
@@ -47,8 +51,9 @@ TEST(Stability, TenMinutesOfRandomControlsOnRubble) {
       t += std::abs(turn) / 0.5 + 2.0;
     }
   }
-  std::printf("rubble 600 s: worst planar %.2e m, hinge %.2e m, body speed %.2f m/s\n",
-              worst_planar, worst_hinge, worst_speed);
+  std::printf(
+      "rubble 600 s: worst planar %.2e m, hinge %.2e m, body speed %.2f m/s, links inside %d\n",
+      worst_planar, worst_hinge, worst_speed, worst_links_inside);
 }
 
 }  // namespace
