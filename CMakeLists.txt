@@ -42,7 +42,9 @@ find_package(benchmark QUIET)
 # ---------------------------------------------------------------------------------------------
 # Messages. Octomap.msg is octomap_msgs/Octomap verbatim (same MD5) so recorded bags play in.
 add_message_files(FILES Octomap.msg)
-generate_messages(DEPENDENCIES std_msgs)
+add_service_files(FILES Plan.srv)
+add_action_files(FILES Plan.action)
+generate_messages(DEPENDENCIES std_msgs geometry_msgs nav_msgs actionlib_msgs)
 
 catkin_package(
   INCLUDE_DIRS include
@@ -98,7 +100,13 @@ target_link_libraries(tracked_planner_ros tracked_planner_core ${catkin_LIBRARIE
 add_dependencies(tracked_planner_ros ${PROJECT_NAME}_generate_messages_cpp)
 
 # ---------------------------------------------------------------------------------------------
-# Entry points: main() only; subcommands live in src/cli.
+# Entry points: main() only; subcommands live in src/cli, node classes in src/ros.
+foreach(node tracked_planner_node map_publisher_node)
+  add_executable(${node} src/nodes/${node}.cpp)
+  target_compile_options(${node} PRIVATE ${TP_WARNINGS})
+  target_link_libraries(${node} tracked_planner_ros)
+endforeach()
+
 file(GLOB TP_CLI_SOURCES CONFIGURE_DEPENDS src/cli/*.cpp)
 add_executable(tracked_planner_cli src/tools/tracked_planner_cli.cpp ${TP_CLI_SOURCES})
 target_include_directories(tracked_planner_cli PRIVATE src)
@@ -130,6 +138,18 @@ if(CATKIN_ENABLE_TESTING)
     target_link_libraries(test_ros_messages tracked_planner_ros gtest_main)
     add_dependencies(test_ros_messages tp_python_msg_bindings ${PROJECT_NAME}_generate_messages)
   endif()
+  # The nodes under a rostest master: test/ros/NAME.test runs test/ros/NAME_rostest.cpp.
+  find_package(rostest REQUIRED)
+  file(GLOB rostest_srcs CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/test/ros/*_rostest.cpp)
+  foreach(src ${rostest_srcs})
+    get_filename_component(name ${src} NAME_WE)
+    string(REGEX REPLACE "_rostest$" "" name ${name})
+    add_rostest_gtest(rostest_${name} test/ros/${name}.test ${src})
+    target_compile_options(rostest_${name} PRIVATE ${TP_WARNINGS})
+    target_link_libraries(rostest_${name} tracked_planner_ros)
+    add_dependencies(rostest_${name} tracked_planner_node map_publisher_node
+                     tp_python_msg_bindings ${PROJECT_NAME}_generate_messages)
+  endforeach()
   # The CLI is tested as users run it: a child process, its exit code and its streams.
   file(GLOB cli_test_srcs CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/test/cli/*.cpp)
   if(cli_test_srcs)

@@ -28,7 +28,7 @@ APT_PACKAGES := \
   libnanoflann-dev libboost-graph-dev python3-matplotlib python3-numpy clang-format
 VIEWER_PACKAGES := rviz xvfb imagemagick
 
-.PHONY: all deps deps-viewer ws build target test demo format format-check clean bench-heuristic bench-planner bench-physics
+.PHONY: all deps deps-viewer ws build target test demo rviz-snapshot format format-check clean bench-heuristic bench-planner bench-physics
 
 all: build
 
@@ -82,9 +82,15 @@ demo: build
 	@$(SETUP) && rosrun tracked_planner tracked_planner_cli plan --map builtin:rescue \
 	  --seed 1 --time-limit 60 --out $(ROOT)/demo_out
 
+# The demo in rviz under Xvfb (no display needed): map, expanded motions and path in
+# demo_out/rviz.png. Not part of `make test`.
+rviz-snapshot: build deps-viewer
+	@mkdir -p $(ROOT)/demo_out
+	@$(SETUP) && bash $(ROOT)/scripts/rviz_snapshot.sh $(ROOT)/demo_out/rviz.png
+
 # Planner benchmark (planner issue): heuristic k = 8 against OMPL's sampler, side by side.
 BENCH_PLANNER_ARGS ?= --scenarios step,stairs --planners kpiece --k none,8 --models surface \
-                      --seeds 5 --time-limit 60
+                      --seeds 5 --time-limit 60 --no-chain-check
 bench-planner: build
 	@mkdir -p $(ROOT)/bench
 	$(CLI) bench $(BENCH_PLANNER_ARGS) --out $(ROOT)/bench/planner_results.json

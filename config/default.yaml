@@ -1,0 +1,19 @@
+# Parameters of the tracked_planner node (private namespace), loaded by launch/planner.launch
+# with subst_value, read and validated in ros_layer::loadPlannerNodeParams: an unknown type or
+# a bad value stops the node at start-up with a message naming the parameter.
+map_frame: map               # frame of maps, goals and paths
+robot_frame: base_link       # tf frame of the chassis; the start when a request gives none
+tf_timeout: 0.5              # s to wait for a transform
+max_marker_motions: 50000    # expanded motions drawn (evenly subsampled beyond)
+max_marker_vertices: 200000  # traversability vertices drawn (evenly subsampled beyond)
+# Core settings files (defaults of every request).
+robot_config: $(find tracked_planner)/config/robot.yaml
+planner_config: $(find tracked_planner)/config/planner.yaml
+traversability_config: $(find tracked_planner)/config/traversability.yaml
+# Optional single-key overrides of planner_config:
+# planner: kpiece
+# controls_per_step: 8
+# time_limit: 60.0
+# goal_radius: 0.5
+# seed: 1
+# model: surface

@@ -1,0 +1,238 @@
+// The planner node under a rostest master (test/ros/planner_node.test). The tests run in
+// order: first without a map, then with the builtin step world published by the test.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <future>
+#include <limits>
+
+#include <actionlib/client/simple_action_client.h>
+#include <nav_msgs/Path.h>
+#include <tf2_ros/static_transform_broadcaster.h>
+#include <visualization_msgs/MarkerArray.h>
+#include <Eigen/Geometry>
+
+#include "rostest_helpers.h"
+#include "tracked_planner/Octomap.h"
+#include "tracked_planner/PlanAction.h"
+#include "tracked_planner/physics/robot_config.h"
+#include "tracked_planner/ros/octomap_conversions.h"
+#include "tracked_planner/terrain/builtin_worlds.h"
+
+namespace tracked_planner::ros_layer {
+namespace {
+
+using testing::callPlan;
+using testing::pose;
+using testing::waitFor;
+
+const terrain::BuiltinWorld& world() {
+  static const terrain::BuiltinWorld w = terrain::makeBuiltinWorld("step", 0.05);
+  return w;
+}
+
+tracked_planner::Plan::Request goodRequest() {
+  tracked_planner::Plan::Request req;
+  req.start = pose("map", world().start[0], world().start[1], world().start[2]);
+  req.goal = pose("map", world().goal[0], world().goal[1], world().goal[2]);
+  req.time_limit = 30.0;
+  return req;
+}
+
+double groundOffset() {
+  std::string path;
+  EXPECT_TRUE(ros::param::get("/tracked_planner/robot_config", path));
+  return physics::loadRobotConfig(path).vehicle.groundOffset();
+}
+
+// Checks an exact solution: starts at `start`, ends within the radius of the snapped goal.
+void expectGoodPath(const tracked_planner::Plan::Response& res, double start_x, double start_y) {
+  ASSERT_EQ(res.status, "exact_solution") << res.message;
+  ASSERT_GE(res.path.poses.size(), 2U);
+  EXPECT_EQ(res.path.header.frame_id, "map");
+  const auto& first = res.path.poses.front().pose.position;
+  EXPECT_NEAR(first.x, start_x, 0.15);
+  EXPECT_NEAR(first.y, start_y, 0.15);
+  const auto& last = res.path.poses.back().pose;
+  Eigen::Quaterniond q(last.orientation.w, last.orientation.x, last.orientation.y,
+                       last.orientation.z);
+  const Eigen::Vector3d contact =
+      Eigen::Vector3d(last.position.x, last.position.y, last.position.z) +
+      q * Eigen::Vector3d(0, 0, -groundOffset());
+  const double radius = 0.5;  // config/planner.yaml
+  EXPECT_LE((contact - Eigen::Vector3d(res.goal.x, res.goal.y, res.goal.z)).norm(), radius + 0.05);
+  EXPECT_FALSE(res.left.empty());
+  EXPECT_EQ(res.left.size(), res.right.size());
+  EXPECT_EQ(res.left.size(), res.durations.size());
+  EXPECT_GT(res.propagations, 0U);
+  EXPECT_GT(res.tree_states, 0U);
+  EXPECT_TRUE(res.validated);
+}
+
+class PlannerNodeTest : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    ASSERT_TRUE(ros::service::waitForService("/tracked_planner/plan", ros::Duration(30.0)));
+  }
+  ros::NodeHandle nh_;
+};
+
+TEST_F(PlannerNodeTest, NoMapYetIsAnError) {
+  const auto res = callPlan(goodRequest());
+  EXPECT_EQ(res.status, "error");
+  EXPECT_NE(res.message.find("no map"), std::string::npos) << res.message;
+}
+
+TEST_F(PlannerNodeTest, PlansOnAPublishedMapAndPublishesMarkers) {
+  static ros::Publisher map_pub =
+      nh_.advertise<tracked_planner::Octomap>("/octomap_binary", 1, true);
+  tracked_planner::Octomap msg;
+  treeToMessage(*world().tree, true, msg);
+  msg.header.frame_id = "map";
+  msg.header.stamp = ros::Time::now();
+  map_pub.publish(msg);
+
+  nav_msgs::Path::ConstPtr path;
+  visualization_msgs::MarkerArray::ConstPtr motions, vertices, footprints;
+  auto s1 = nh_.subscribe<nav_msgs::Path>("/tracked_planner/path", 1,
+                                          [&](const nav_msgs::Path::ConstPtr& m) { path = m; });
+  using MA = visualization_msgs::MarkerArray;
+  auto s2 = nh_.subscribe<MA>("/tracked_planner/expanded_motions", 1,
+                              [&](const MA::ConstPtr& m) { motions = m; });
+  auto s3 = nh_.subscribe<MA>("/tracked_planner/traversability", 1,
+                              [&](const MA::ConstPtr& m) { vertices = m; });
+  auto s4 = nh_.subscribe<MA>("/tracked_planner/robot_path", 1,
+                              [&](const MA::ConstPtr& m) { footprints = m; });
+  ASSERT_TRUE(waitFor(
+      [&] {
+        return s1.getNumPublishers() && s2.getNumPublishers() && s3.getNumPublishers() &&
+               s4.getNumPublishers();
+      },
+      10.0));
+  ros::Duration(0.5).sleep();  // the node's side of the connections
+
+  // The map arrives asynchronously: retry while the node still has none.
+  tracked_planner::Plan::Response res;
+  ASSERT_TRUE(waitFor(
+      [&] {
+        res = callPlan(goodRequest());
+        return res.message.find("no map") == std::string::npos;
+      },
+      20.0));
+  expectGoodPath(res, world().start[0], world().start[1]);
+
+  ASSERT_TRUE(waitFor([&] { return path && motions && vertices && footprints; }, 10.0));
+  EXPECT_EQ(path->poses.size(), res.path.poses.size());
+  ASSERT_EQ(motions->markers.size(), 2U);  // DELETEALL, then the LINE_LIST
+  EXPECT_EQ(motions->markers[1].type, visualization_msgs::Marker::LINE_LIST);
+  EXPECT_GT(motions->markers[1].points.size(), 0U);
+  EXPECT_EQ(motions->markers[1].points.size(), motions->markers[1].colors.size());
+  ASSERT_EQ(vertices->markers.size(), 2U);
+  EXPECT_GT(vertices->markers[1].points.size(), 100U);
+  EXPECT_GT(footprints->markers.size(), 2U);
+}
+
+TEST_F(PlannerNodeTest, BadRequestsGetTypedStatuses) {
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  struct Case {
+    const char* what;
+    std::function<void(tracked_planner::Plan::Request&)> change;
+    const char* status;
+  };
+  const std::vector<Case> cases = {
+      {"NaN goal", [&](auto& r) { r.goal.pose.position.x = nan; }, "invalid_goal"},
+      {"goal off the map", [](auto& r) { r.goal = pose("map", 80.0, 80.0, 0.0); }, "invalid_goal"},
+      {"unknown planner", [](auto& r) { r.planner = "astar"; }, "invalid_input"},
+      {"negative time limit", [](auto& r) { r.time_limit = -1.0; }, "invalid_input"},
+      {"NaN time limit", [&](auto& r) { r.time_limit = nan; }, "invalid_input"},
+      {"k < 0", [](auto& r) { r.controls_per_step = -1; }, "invalid_input"},
+      {"k too large", [](auto& r) { r.controls_per_step = 100000; }, "invalid_input"},
+      {"negative goal radius", [](auto& r) { r.goal_radius = -0.5; }, "invalid_input"},
+      {"goal frame tf does not know", [](auto& r) { r.goal.header.frame_id = "nowhere"; },
+       "invalid_goal"},
+      {"start frame tf does not know", [](auto& r) { r.start.header.frame_id = "nowhere"; },
+       "invalid_start"},
+      {"NaN start", [&](auto& r) { r.start.pose.position.y = nan; }, "invalid_start"},
+      {"robot pose without tf", [](auto& r) { r.start.header.frame_id = ""; }, "invalid_start"},
+  };
+  for (const auto& c : cases) {
+    auto req = goodRequest();
+    c.change(req);
+    const auto res = callPlan(req);
+    EXPECT_EQ(res.status, c.status) << c.what << ": " << res.message;
+    EXPECT_FALSE(res.message.empty()) << c.what;
+    EXPECT_TRUE(res.path.poses.empty()) << c.what;
+  }
+  // The node survived all of them.
+  expectGoodPath(callPlan(goodRequest()), world().start[0], world().start[1]);
+}
+
+TEST_F(PlannerNodeTest, ConcurrentRequestIsRefused) {
+  auto first = std::async(std::launch::async, [] { return callPlan(goodRequest()); });
+  ros::Duration(0.3).sleep();
+  const auto second = callPlan(goodRequest());
+  const bool first_still_running =
+      first.wait_for(std::chrono::seconds(0)) != std::future_status::ready;
+  if (first_still_running) {
+    EXPECT_EQ(second.status, "error");
+    EXPECT_NE(second.message.find("another plan is running"), std::string::npos) << second.message;
+  }
+  EXPECT_EQ(first.get().status, "exact_solution");
+}
+
+TEST_F(PlannerNodeTest, PlansFromTheRobotTfPose) {
+  tf2_ros::StaticTransformBroadcaster broadcaster;
+  geometry_msgs::TransformStamped tf;
+  tf.header.stamp = ros::Time::now();
+  tf.header.frame_id = "map";
+  tf.child_frame_id = "base_link";
+  tf.transform.translation.x = 0.2;
+  tf.transform.translation.z = groundOffset();
+  tf.transform.rotation.w = 1.0;
+  broadcaster.sendTransform(tf);
+  auto req = goodRequest();
+  req.start.header.frame_id = "";
+  tracked_planner::Plan::Response res;
+  waitFor(
+      [&] {
+        res = callPlan(req);
+        return res.status != "invalid_start";
+      },
+      10.0);
+  expectGoodPath(res, 0.2, 0.0);
+
+  // A goal in the robot's frame goes through tf too: 4.8 m ahead of base_link.
+  req.goal = pose("base_link", world().goal[0] - 0.2, 0.0, world().goal[2] - groundOffset());
+  res = callPlan(req);
+  expectGoodPath(res, 0.2, 0.0);
+}
+
+TEST_F(PlannerNodeTest, ActionReportsFeedbackAndSucceeds) {
+  actionlib::SimpleActionClient<tracked_planner::PlanAction> client("/tracked_planner/plan_action",
+                                                                    false);
+  ASSERT_TRUE(client.waitForServer(ros::Duration(10.0)));
+  tracked_planner::PlanGoal goal;
+  const auto req = goodRequest();
+  goal.start = req.start;
+  goal.goal = req.goal;
+  goal.time_limit = 30.0;
+  client.sendGoal(goal);
+  ASSERT_TRUE(client.waitForResult(ros::Duration(60.0)));
+  EXPECT_EQ(client.getState(), actionlib::SimpleClientGoalState::SUCCEEDED);
+  EXPECT_EQ(client.getResult()->status, "exact_solution") << client.getResult()->message;
+  EXPECT_FALSE(client.getResult()->path.poses.empty());
+}
+
+}  // namespace
+}  // namespace tracked_planner::ros_layer
+
+int main(int argc, char** argv) {
+  ::testing::InitGoogleTest(&argc, argv);
+  ros::init(argc, argv, "planner_node_rostest");
+  ros::NodeHandle nh;
+  ros::AsyncSpinner spinner(2);
+  spinner.start();
+  const int rc = RUN_ALL_TESTS();
+  ros::shutdown();
+  return rc;
+}

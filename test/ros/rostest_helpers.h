@@ -1,0 +1,46 @@
+#pragma once
+
+#include <chrono>
+#include <functional>
+#include <string>
+#include <thread>
+
+#include <geometry_msgs/PoseStamped.h>
+#include <ros/ros.h>
+
+#include "tracked_planner/Plan.h"
+
+namespace tracked_planner::ros_layer::testing {
+
+/// @brief Polls `done` (the async spinner delivers messages meanwhile) for up to `seconds`.
+inline bool waitFor(const std::function<bool()>& done, double seconds) {
+  const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
+  while (std::chrono::steady_clock::now() < end) {
+    if (done()) return true;
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  return done();
+}
+
+/// @brief A pose in `frame` with no rotation.
+inline geometry_msgs::PoseStamped pose(const std::string& frame, double x, double y, double z) {
+  geometry_msgs::PoseStamped p;
+  p.header.frame_id = frame;
+  p.pose.position.x = x;
+  p.pose.position.y = y;
+  p.pose.position.z = z;
+  p.pose.orientation.w = 1.0;
+  return p;
+}
+
+/// @brief Calls /tracked_planner/plan; fails the test if the call itself fails.
+inline tracked_planner::Plan::Response callPlan(const tracked_planner::Plan::Request& req) {
+  tracked_planner::Plan srv;
+  srv.request = req;
+  if (!ros::service::call("/tracked_planner/plan", srv)) {
+    srv.response.status = "service call failed";
+  }
+  return srv.response;
+}
+
+}  // namespace tracked_planner::ros_layer::testing
