@@ -3,6 +3,8 @@
 #include <Eigen/Geometry>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 
+#include "tracked_planner/physics/simulation.h"
+
 namespace tracked_planner::planning {
 
 /// @brief Validity facts the propagator records in a state, since they come from the step
@@ -15,9 +17,8 @@ enum StateFlag : unsigned {
 
 /// @brief OMPL state space holding the full physical state of the robot.
 ///
-/// A state is the physics snapshot (physics::Simulation layout: time, commands, then per body
-/// position, quaternion w-x-y-z, linear and angular velocity; the chassis is body 0) followed
-/// by one word of StateFlag bits. Distance, bounds, sampling and the KPIECE projection use the
+/// A state is the physics snapshot (physics::Simulation's layout; the chassis is body 0)
+/// followed by one word of StateFlag bits. Distance, bounds, sampling and the KPIECE projection use the
 /// chassis position only: the rest of the state is what the simulation needs to continue.
 class PhysicsStateSpace : public ompl::base::RealVectorStateSpace {
  public:
@@ -59,9 +60,9 @@ class PhysicsStateSpace : public ompl::base::RealVectorStateSpace {
   const Eigen::AlignedBox3d& chassisBounds() const { return bounds_; }
 
   /// @brief Offset of the chassis position in a snapshot.
-  static constexpr std::size_t kChassisPosition = 3;
+  static constexpr std::size_t kChassisPosition = physics::Simulation::kSnapshotChassis;
   /// @brief Offset of the chassis quaternion (w, x, y, z) in a snapshot.
-  static constexpr std::size_t kChassisQuaternion = 6;
+  static constexpr std::size_t kChassisQuaternion = kChassisPosition + 3;
 
  private:
   std::size_t snapshot_size_;

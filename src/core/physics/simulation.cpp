@@ -172,7 +172,7 @@ namespace {
 // dBodySetQuaternion normalises q and recomputes R from it, while the integrator leaves its own
 // R and a q that normalising again changes in the last bits (for 13 % of quaternions no
 // number of normalisations reaches a fixed point). After each step every body is set to the
-// nearest quaternion, within two ulps per component, that normalisation leaves unchanged:
+// nearest quaternion, within four ulps per component, that normalisation leaves unchanged:
 // the live state is then exactly what restore() rebuilds from a snapshot, so motions planned
 // with a restore every propagation step and a continuous re-simulation agree bitwise.
 bool setIfFixed(dBodyID body, const dQuaternion q) {
@@ -184,7 +184,7 @@ bool setIfFixed(dBodyID body, const dQuaternion q) {
 void canonicaliseOrientation(dBodyID body) {
   const dReal* current = dBodyGetQuaternion(body);
   const dQuaternion q = {current[0], current[1], current[2], current[3]};
-  for (int radius = 1; radius <= 2; ++radius) {
+  for (int radius = 1; radius <= 4; ++radius) {
     const int width = 2 * radius + 1;
     const int count = width * width * width * width;
     for (int code = 0; code < count; ++code) {
