@@ -217,6 +217,7 @@ void registerBenchCommand(CLI::App& app) {
     for (const auto* opt : cmd->get_options()) {
       if (opt->count() == 0 || opt->get_name() == "--help") continue;
       text += " " + opt->get_name();
+      if (opt->get_type_size() == 0) continue;  // a flag: its name says it all
       for (const auto& r : opt->results()) text += " " + r;
     }
     runBench(*a, text);
