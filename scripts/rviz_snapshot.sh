@@ -20,7 +20,7 @@ cleanup() {
 }
 trap cleanup EXIT
 
-Xvfb "$DISPLAY" -screen 0 1280x900x24 -nolisten tcp > "$log_dir/xvfb.log" 2>&1 &
+Xvfb "$DISPLAY" -screen 0 1200x800x24 -nolisten tcp > "$log_dir/xvfb.log" 2>&1 &
 pids+=($!)
 sleep 1
 # Software GL: Xvfb has no GPU.

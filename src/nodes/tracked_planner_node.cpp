@@ -6,8 +6,11 @@
 
 int main(int argc, char** argv) {
   ros::init(argc, argv, "tracked_planner");
+  // Outlives the try block: the last NodeHandle going shuts ROS (and its logging) down.
+  ros::NodeHandle nh;
+  ros::NodeHandle pnh("~");
   try {
-    tracked_planner::ros_layer::PlannerNode node(ros::NodeHandle(), ros::NodeHandle("~"));
+    tracked_planner::ros_layer::PlannerNode node(nh, pnh);
     // Several threads: a map or a refused request is handled while a plan runs.
     ros::AsyncSpinner spinner(4);
     spinner.start();

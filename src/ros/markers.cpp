@@ -96,7 +96,7 @@ visualization_msgs::MarkerArray motionMarkers(const std::vector<planning::Expand
   visualization_msgs::MarkerArray array;
   array.markers.push_back(deleteAll(frame));
   auto m = marker(frame, "expanded_motions", 0, visualization_msgs::Marker::LINE_LIST);
-  m.scale.x = 0.01;
+  m.scale.x = 0.02;
   double h_max = 0.0;
   for (const auto& motion : motions) {
     if (std::isfinite(motion.h)) h_max = std::max(h_max, motion.h);
