@@ -274,7 +274,8 @@ bool PlannerNode::onPlanService(tracked_planner::Plan::Request& req,
 }
 
 void PlannerNode::onPlanAction(const tracked_planner::PlanGoalConstPtr& goal) {
-  action_cancel_ = false;
+  // A cancel that came before this callback started counts too.
+  action_cancel_ = action_server_->isPreemptRequested();
   auto progress = [this](const planning::PlanProgress& p) {
     tracked_planner::PlanFeedback feedback;
     feedback.elapsed = p.elapsed_s;

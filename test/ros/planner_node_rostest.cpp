@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <future>
+#include <iostream>
 #include <limits>
 
 #include <actionlib/client/simple_action_client.h>
@@ -207,20 +208,42 @@ TEST_F(PlannerNodeTest, PlansFromTheRobotTfPose) {
   expectGoodPath(res, 0.2, 0.0);
 }
 
-TEST_F(PlannerNodeTest, ActionReportsFeedbackAndSucceeds) {
-  actionlib::SimpleActionClient<tracked_planner::PlanAction> client("/tracked_planner/plan_action",
-                                                                    false);
-  ASSERT_TRUE(client.waitForServer(ros::Duration(10.0)));
+tracked_planner::PlanGoal actionGoal() {
   tracked_planner::PlanGoal goal;
   const auto req = goodRequest();
   goal.start = req.start;
   goal.goal = req.goal;
   goal.time_limit = 30.0;
-  client.sendGoal(goal);
+  return goal;
+}
+
+TEST_F(PlannerNodeTest, ActionSucceeds) {
+  actionlib::SimpleActionClient<tracked_planner::PlanAction> client("/tracked_planner/plan_action",
+                                                                    false);
+  ASSERT_TRUE(client.waitForServer(ros::Duration(10.0)));
+  int feedbacks = 0;  // about one a second: a 1-3 s plan may send none
+  client.sendGoal(actionGoal(), {}, {},
+                  [&](const tracked_planner::PlanFeedbackConstPtr&) { ++feedbacks; });
   ASSERT_TRUE(client.waitForResult(ros::Duration(60.0)));
   EXPECT_EQ(client.getState(), actionlib::SimpleClientGoalState::SUCCEEDED);
   EXPECT_EQ(client.getResult()->status, "exact_solution") << client.getResult()->message;
   EXPECT_FALSE(client.getResult()->path.poses.empty());
+  std::cout << "feedback messages: " << feedbacks << std::endl;
+}
+
+TEST_F(PlannerNodeTest, ActionCancelStopsThePlan) {
+  actionlib::SimpleActionClient<tracked_planner::PlanAction> client("/tracked_planner/plan_action",
+                                                                    false);
+  ASSERT_TRUE(client.waitForServer(ros::Duration(10.0)));
+  client.sendGoal(actionGoal());
+  client.cancelGoal();
+  ASSERT_TRUE(client.waitForResult(ros::Duration(20.0)));
+  const auto state = client.getState();
+  EXPECT_TRUE(state == actionlib::SimpleClientGoalState::PREEMPTED ||
+              state == actionlib::SimpleClientGoalState::RECALLED)
+      << state.toString();
+  // The node is free again afterwards.
+  expectGoodPath(callPlan(goodRequest()), world().start[0], world().start[1]);
 }
 
 }  // namespace
