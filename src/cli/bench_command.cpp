@@ -87,8 +87,8 @@ nlohmann::json runIsolated(const BenchArgs& a, const planning::LoadedScenario& s
       request.settings.seed = seed;
       request.settings.goal_radius = sc.scenario.goal_radius;
       const physics::RobotConfig robot = physics::loadRobotConfig(a.robot_config);
-      planning::TrackedPlanner planner(sc.map, robot,
-                                       traversability::loadTraversabilitySettings(a.traversability_config));
+      planning::TrackedPlanner planner(
+          sc.map, robot, traversability::loadTraversabilitySettings(a.traversability_config));
       planner.graph();  // the per-map graph is built once per map, not per plan: not timed
       planning::PlanCallbacks callbacks;
       callbacks.record_motions = false;
@@ -126,12 +126,14 @@ nlohmann::json runIsolated(const BenchArgs& a, const planning::LoadedScenario& s
   std::string text;
   char buf[4096];
   ssize_t n = 0;
-  while ((n = read(fds[0], buf, sizeof(buf))) > 0) text.append(buf, static_cast<std::size_t>(n));
+  while ((n = read(fds[0], buf, sizeof(buf))) > 0)
+    text.append(buf, static_cast<std::size_t>(n));
   close(fds[0]);
   int status = 0;
   waitpid(pid, &status, 0);
   if (text.empty()) {
-    return {{"status", "error"}, {"message", "benchmark child died (status " + std::to_string(status) + ")"}};
+    return {{"status", "error"},
+            {"message", "benchmark child died (status " + std::to_string(status) + ")"}};
   }
   return nlohmann::json::parse(text);
 }
@@ -181,12 +183,12 @@ void runBench(const BenchArgs& a, const std::string& command) {
   std::time_t now = std::time(nullptr);
   char date[64];
   std::strftime(date, sizeof(date), "%Y-%m-%d %H:%M UTC", std::gmtime(&now));
-  const nlohmann::json report = {{"command", command},
-                                 {"date", date},
-                                 {"host", hostDescription() + ", " +
-                                              std::to_string(sysconf(_SC_NPROCESSORS_ONLN)) + " cores"},
-                                 {"time_limit_s", a.time_limit},
-                                 {"runs", runs}};
+  const nlohmann::json report = {
+      {"command", command},
+      {"date", date},
+      {"host", hostDescription() + ", " + std::to_string(sysconf(_SC_NPROCESSORS_ONLN)) + " cores"},
+      {"time_limit_s", a.time_limit},
+      {"runs", runs}};
   std::ofstream(a.out) << report.dump(1) << '\n';
   std::fprintf(stderr, "wrote %s (%zu runs)\n", a.out.c_str(), runs.size());
 }
@@ -196,13 +198,16 @@ void runBench(const BenchArgs& a, const std::string& command) {
 void registerBenchCommand(CLI::App& app) {
   auto a = std::make_shared<BenchArgs>();
   CLI::App* cmd = app.add_subcommand(
-      "bench", "Side-by-side planning benchmark over the scenario suite (one child process per "
-               "run); writes raw results as JSON for scripts/bench_report.py");
-  cmd->add_option("--scenarios", a->scenarios, "comma-separated scenario names")->capture_default_str();
+      "bench",
+      "Side-by-side planning benchmark over the scenario suite (one child process per "
+      "run); writes raw results as JSON for scripts/bench_report.py");
+  cmd->add_option("--scenarios", a->scenarios, "comma-separated scenario names")
+      ->capture_default_str();
   cmd->add_option("--planners", a->planners, "kpiece,rrt,sst,est,pdst")->capture_default_str();
   cmd->add_option("--k", a->ks, "controls per step; 'none' = no heuristic")->capture_default_str();
   cmd->add_option("--models", a->models, "surface,chain")->capture_default_str();
-  cmd->add_option("--workers", a->workers, "worker counts for the k candidates")->capture_default_str();
+  cmd->add_option("--workers", a->workers, "worker counts for the k candidates")
+      ->capture_default_str();
   cmd->add_option("--seeds", a->seeds, "seeds 1..N per cell")->capture_default_str();
   cmd->add_option("--time-limit", a->time_limit, "per plan (s)")->capture_default_str();
   cmd->add_option("--out", a->out, "raw results (JSON)")->capture_default_str();
@@ -218,7 +223,8 @@ void registerBenchCommand(CLI::App& app) {
       if (opt->count() == 0 || opt->get_name() == "--help") continue;
       text += " " + opt->get_name();
       if (opt->get_type_size() == 0) continue;  // a flag: its name says it all
-      for (const auto& r : opt->results()) text += " " + r;
+      for (const auto& r : opt->results())
+        text += " " + r;
     }
     runBench(*a, text);
   });

@@ -22,7 +22,8 @@ std::vector<double> parseNumbers(const std::string& text, std::size_t count,
     } catch (const std::exception&) {
       used = 0;
     }
-    if (used == 0 || item.find_first_not_of(" \t", used) != std::string::npos || !std::isfinite(v)) {
+    if (used == 0 || item.find_first_not_of(" \t", used) != std::string::npos ||
+        !std::isfinite(v)) {
       throw Error(Status::kInvalidInput, what + ": '" + item + "' is not a finite number");
     }
     values.push_back(v);
@@ -36,13 +37,14 @@ std::vector<double> parseNumbers(const std::string& text, std::size_t count,
 }
 
 nlohmann::json toJson(const terrain::MapSummary& s) {
-  return {{"resolution", s.resolution},
-          {"bounds", {{"min", {s.min.x(), s.min.y(), s.min.z()}},
-                      {"max", {s.max.x(), s.max.y(), s.max.z()}}}},
-          {"occupied_leaves", s.occupied_leaves},
-          {"occupied_voxels", s.occupied_voxels},
-          {"nodes", s.nodes},
-          {"memory_bytes", s.memory_bytes}};
+  return {
+      {"resolution", s.resolution},
+      {"bounds",
+       {{"min", {s.min.x(), s.min.y(), s.min.z()}}, {"max", {s.max.x(), s.max.y(), s.max.z()}}}},
+      {"occupied_leaves", s.occupied_leaves},
+      {"occupied_voxels", s.occupied_voxels},
+      {"nodes", s.nodes},
+      {"memory_bytes", s.memory_bytes}};
 }
 
 std::string configPath(const std::string& file) {
@@ -55,7 +57,8 @@ std::string scriptPath(const std::string& file) {
 
 std::string shellQuote(const std::string& text) {
   std::string quoted = "'";
-  for (char c : text) quoted += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  for (char c : text)
+    quoted += c == '\'' ? std::string("'\\''") : std::string(1, c);
   return quoted + "'";
 }
 
@@ -68,6 +71,8 @@ void runScript(const std::string& script, const std::string& args) {
   }
 }
 
-void printJson(const nlohmann::json& value) { std::cout << value.dump(2) << std::endl; }
+void printJson(const nlohmann::json& value) {
+  std::cout << value.dump(2) << std::endl;
+}
 
 }  // namespace tracked_planner::cli

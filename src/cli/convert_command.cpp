@@ -39,8 +39,8 @@ void runConvert(const ConvertArgs& args) {
     printJson(j);
   } else {
     std::cout << args.in << " -> " << (args.out.empty() ? "(not written)" : args.out) << ": "
-              << summary.occupied_leaves << " occupied leaves at " << summary.resolution
-              << " m, " << summary.memory_bytes << " bytes\n";
+              << summary.occupied_leaves << " occupied leaves at " << summary.resolution << " m, "
+              << summary.memory_bytes << " bytes\n";
   }
 }
 
@@ -49,8 +49,9 @@ void runConvert(const ConvertArgs& args) {
 void registerConvertCommand(CLI::App& app) {
   auto args = std::make_shared<ConvertArgs>();
   CLI::App* cmd = app.add_subcommand(
-      "convert", "Convert a point cloud (.pcd/.ply), mesh (.stl), octree (.bt/.ot) or builtin:NAME "
-                 "to an OctoMap and summarise it");
+      "convert",
+      "Convert a point cloud (.pcd/.ply), mesh (.stl), octree (.bt/.ot) or builtin:NAME "
+      "to an OctoMap and summarise it");
   cmd->add_option("--in", args->in, "input file or builtin:NAME[:k=v,...]")->required();
   cmd->add_option("--out", args->out, "output octree (.bt or .ot); omit to only summarise");
   cmd->add_option("--resolution", args->resolution,

@@ -23,7 +23,9 @@ namespace {
 
 std::atomic<bool> g_interrupted{false};
 
-void onInterrupt(int) { g_interrupted = true; }
+void onInterrupt(int) {
+  g_interrupted = true;
+}
 
 struct PlanArgs {
   std::string map;
@@ -104,8 +106,9 @@ int runPlan(const PlanArgs& a) {
     request.goal = Eigen::Vector3d(v[0], v[1], v[2]);
     if (v.size() > 3) request.settings.goal_radius = v[3];
   }
-  planning::TrackedPlanner planner(map, physics::loadRobotConfig(a.robot_config),
-                                   traversability::loadTraversabilitySettings(a.traversability_config));
+  planning::TrackedPlanner planner(
+      map, physics::loadRobotConfig(a.robot_config),
+      traversability::loadTraversabilitySettings(a.traversability_config));
 
   planning::PlanCallbacks callbacks;
   callbacks.cancel = &g_interrupted;
@@ -154,9 +157,11 @@ int runPlan(const PlanArgs& a) {
 void registerPlanCommand(CLI::App& app) {
   auto a = std::make_shared<PlanArgs>();
   CLI::App* cmd = app.add_subcommand(
-      "plan", "Plan start -> goal by simulating the robot; writes OUT/result.json and OUT/plan.png");
+      "plan",
+      "Plan start -> goal by simulating the robot; writes OUT/result.json and OUT/plan.png");
   cmd->add_option("--map", a->map, "map file (.bt .ot .pcd .ply .stl) or builtin:NAME")->required();
-  cmd->add_option("--start", a->start, "x,y,z,yaw of the ground contact point (builtin default: its start)");
+  cmd->add_option("--start", a->start,
+                  "x,y,z,yaw of the ground contact point (builtin default: its start)");
   cmd->add_option("--goal", a->goal, "x,y,z[,radius] (builtin default: its goal)");
   cmd->add_option("--planner", a->planner, "kpiece | rrt | sst | est | pdst (default from config)");
   cmd->add_option("--controls-per-step", a->k, "k candidates ranked by the heuristic");

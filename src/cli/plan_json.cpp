@@ -8,7 +8,9 @@ namespace tracked_planner::cli {
 namespace {
 
 // JSON has no NaN or infinity: unknown or unreachable values become null.
-nlohmann::json number(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(); }
+nlohmann::json number(double v) {
+  return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json();
+}
 
 }  // namespace
 
@@ -17,9 +19,17 @@ nlohmann::json toJson(const planning::PlanResult& r) {
   for (const auto& p : r.path) {
     const Eigen::Quaterniond q(p.pose.rotation());
     const Eigen::Vector3d t = p.pose.translation();
-    path.push_back({{"t", p.t}, {"x", t.x()}, {"y", t.y()}, {"z", t.z()}, {"qx", q.x()},
-                    {"qy", q.y()}, {"qz", q.z()}, {"qw", q.w()}, {"left", p.left},
-                    {"right", p.right}, {"duration", p.duration}});
+    path.push_back({{"t", p.t},
+                    {"x", t.x()},
+                    {"y", t.y()},
+                    {"z", t.z()},
+                    {"qx", q.x()},
+                    {"qy", q.y()},
+                    {"qz", q.z()},
+                    {"qw", q.w()},
+                    {"left", p.left},
+                    {"right", p.right},
+                    {"duration", p.duration}});
   }
   const auto& s = r.settings;
   return {{"status", toString(r.status)},
@@ -62,9 +72,13 @@ nlohmann::json plotData(const planning::PlanResult& r) {
     const Eigen::Vector3d t = p.pose.translation();
     path.push_back({t.x(), t.y(), t.z()});
   }
-  return {{"motions", motions}, {"trajectory", trajectory}, {"path", path},
-          {"goal", {r.goal.x(), r.goal.y(), r.goal.z()}}, {"radius", r.settings.goal_radius},
-          {"status", toString(r.status)}, {"validated", r.validated}};
+  return {{"motions", motions},
+          {"trajectory", trajectory},
+          {"path", path},
+          {"goal", {r.goal.x(), r.goal.y(), r.goal.z()}},
+          {"radius", r.settings.goal_radius},
+          {"status", toString(r.status)},
+          {"validated", r.validated}};
 }
 
 }  // namespace tracked_planner::cli

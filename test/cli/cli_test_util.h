@@ -28,11 +28,13 @@ inline CliRun runCli(const std::string& args) {
   if (pipe == nullptr) return run;
   std::array<char, 4096> buf{};
   std::size_t n = 0;
-  while ((n = fread(buf.data(), 1, buf.size(), pipe)) > 0) run.out.append(buf.data(), n);
+  while ((n = fread(buf.data(), 1, buf.size(), pipe)) > 0)
+    run.out.append(buf.data(), n);
   const int status = pclose(pipe);
   run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
   if (FILE* f = std::fopen(err_file.c_str(), "r")) {
-    while ((n = fread(buf.data(), 1, buf.size(), f)) > 0) run.err.append(buf.data(), n);
+    while ((n = fread(buf.data(), 1, buf.size(), f)) > 0)
+      run.err.append(buf.data(), n);
     std::fclose(f);
   }
   std::remove(err_file.c_str());

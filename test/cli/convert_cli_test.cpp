@@ -17,13 +17,15 @@ std::string writeFile(const std::string& name, const std::string& content) {
 
 int countLines(const std::string& text) {
   int lines = 0;
-  for (char c : text) lines += c == '\n';
+  for (char c : text)
+    lines += c == '\n';
   return lines;
 }
 
 TEST(ConvertCli, BuiltinWorldWritesAReadableOctreeAndJson) {
   const std::string out = "/tmp/tracked_planner_cli_test_step.bt";
-  const CliRun run = runCli("convert --in builtin:step:h=0.15 --resolution 0.05 --out " + out + " --json");
+  const CliRun run =
+      runCli("convert --in builtin:step:h=0.15 --resolution 0.05 --out " + out + " --json");
   ASSERT_EQ(run.exit_code, 0) << run.err;
   const auto j = nlohmann::json::parse(run.out);
   EXPECT_EQ(j["status"], "ok");
@@ -39,7 +41,8 @@ TEST(ConvertCli, BuiltinWorldWritesAReadableOctreeAndJson) {
 TEST(ConvertCli, BadInputGivesOneLineErrorAndNonZeroExit) {
   std::string bt;
   {
-    const CliRun ok = runCli("convert --in builtin:flat --out /tmp/tracked_planner_cli_test_full.bt");
+    const CliRun ok =
+        runCli("convert --in builtin:flat --out /tmp/tracked_planner_cli_test_full.bt");
     ASSERT_EQ(ok.exit_code, 0) << ok.err;
     std::ifstream in("/tmp/tracked_planner_cli_test_full.bt", std::ios::binary);
     bt.assign((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());

@@ -17,8 +17,7 @@ namespace tracked_planner::planning {
 class HeuristicControlSampler : public ompl::control::ControlSampler {
  public:
   /// @brief A sampler choosing through `ranker`.
-  HeuristicControlSampler(const ompl::control::ControlSpace* space,
-                          CandidateRanker* ranker);
+  HeuristicControlSampler(const ompl::control::ControlSpace* space, CandidateRanker* ranker);
 
   /// @brief A uniform control (no state to rank from).
   void sample(ompl::control::Control* control) override;

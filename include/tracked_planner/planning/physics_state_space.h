@@ -1,7 +1,7 @@
 #pragma once
 
-#include <Eigen/Geometry>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
+#include <Eigen/Geometry>
 
 #include "tracked_planner/physics/simulation.h"
 
@@ -18,8 +18,8 @@ enum StateFlag : unsigned {
 /// @brief OMPL state space holding the full physical state of the robot.
 ///
 /// A state is the physics snapshot (physics::Simulation's layout; the chassis is body 0)
-/// followed by one word of StateFlag bits. Distance, bounds, sampling and the KPIECE projection use the
-/// chassis position only: the rest of the state is what the simulation needs to continue.
+/// followed by one word of StateFlag bits. Distance, bounds, sampling and the KPIECE projection use
+/// the chassis position only: the rest of the state is what the simulation needs to continue.
 class PhysicsStateSpace : public ompl::base::RealVectorStateSpace {
  public:
   /// @brief A space for snapshots of `snapshot_size` doubles; `bounds` limits the chassis

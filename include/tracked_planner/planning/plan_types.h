@@ -24,11 +24,11 @@ struct PlanRequest {
 
 /// @brief One state of a plan and the control applied from it (zero for the last state).
 struct PathPoint {
-  double t = 0.0;  ///< s since the start
+  double t = 0.0;                                          ///< s since the start
   Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();  ///< chassis (base_link) pose
-  double left = 0.0;      ///< m/s
-  double right = 0.0;     ///< m/s
-  double duration = 0.0;  ///< s the control is applied
+  double left = 0.0;                                       ///< m/s
+  double right = 0.0;                                      ///< m/s
+  double duration = 0.0;                                   ///< s the control is applied
 };
 
 /// @brief One simulated motion of the search tree, from its parent state to its own state.

@@ -14,17 +14,17 @@ struct PlannerSettings {
   int controls_per_step = 8;       ///< k: candidates ranked by the heuristic per expansion
   bool use_heuristic = true;       ///< false: OMPL's own control samplers
   physics::ModelType model = physics::ModelType::kSurface;
-  double time_limit = 60.0;     ///< s of planning (wall clock)
-  std::uint32_t seed = 1;       ///< seeds OMPL and our samplers; same seed, same plan
-  double goal_radius = 0.5;     ///< m around the goal's ground-contact point
+  double time_limit = 60.0;       ///< s of planning (wall clock)
+  std::uint32_t seed = 1;         ///< seeds OMPL and our samplers; same seed, same plan
+  double goal_radius = 0.5;       ///< m around the goal's ground-contact point
   double propagation_step = 0.1;  ///< s of simulation per OMPL propagation step
   int min_control_steps = 5;      ///< shortest control, in propagation steps
   int max_control_steps = 20;     ///< longest control, in propagation steps
   int workers = 1;                ///< threads propagating the k candidates (1 or more)
   double max_roll_deg = 45.0;     ///< rollover limit for valid states
   double max_pitch_deg = 50.0;
-  bool reject_chassis_contact = true;  ///< chassis touching the terrain invalidates a state
-  double map_margin = 0.5;        ///< m the chassis may leave the map's x/y bounds
+  bool reject_chassis_contact = true;    ///< chassis touching the terrain invalidates a state
+  double map_margin = 0.5;               ///< m the chassis may leave the map's x/y bounds
   std::size_t max_tree_states = 200000;  ///< stop growing the tree past this many states
   /// OMPL planner parameters by name (e.g. goal_bias), applied through the planner's
   /// ParamSet; unknown names are rejected.

@@ -4,15 +4,15 @@
 #include <string>
 #include <vector>
 
-#include <Eigen/Core>
 #include <octomap/OcTree.h>
+#include <Eigen/Core>
 
 namespace tracked_planner::planning {
 
 /// @brief A planning problem of the scenario suite shared by tests and benchmarks.
 struct Scenario {
-  std::string name;         ///< flat-far, step, stairs, ramp-to-platform, rubble, two-level
-  std::string map;          ///< builtin world spec (with `builtin:`)
+  std::string name;  ///< flat-far, step, stairs, ramp-to-platform, rubble, two-level
+  std::string map;   ///< builtin world spec (with `builtin:`)
   double resolution = 0.05;
   Eigen::Vector4d start = Eigen::Vector4d::Zero();  ///< x, y, ground z, yaw
   Eigen::Vector3d goal = Eigen::Vector3d::Zero();   ///< ground contact point

@@ -4,8 +4,8 @@
 #include <memory>
 #include <vector>
 
-#include <Eigen/Core>
 #include <octomap/OcTree.h>
+#include <Eigen/Core>
 
 namespace tracked_planner::terrain {
 

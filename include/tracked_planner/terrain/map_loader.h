@@ -3,8 +3,8 @@
 #include <memory>
 #include <string>
 
-#include <Eigen/Core>
 #include <octomap/OcTree.h>
+#include <Eigen/Core>
 
 namespace tracked_planner::terrain {
 
@@ -24,6 +24,7 @@ struct MapLoadOptions {
 ///
 /// Throws tracked_planner::Error(kInvalidInput) with a one-line message naming the problem
 /// (missing file, unknown extension, truncated data, bad resolution, ...).
-std::shared_ptr<octomap::OcTree> loadMap(const std::string& source, const MapLoadOptions& options = {});
+std::shared_ptr<octomap::OcTree> loadMap(const std::string& source,
+                                         const MapLoadOptions& options = {});
 
 }  // namespace tracked_planner::terrain

@@ -2,8 +2,8 @@
 
 #include <cstddef>
 
-#include <Eigen/Core>
 #include <octomap/OcTree.h>
+#include <Eigen/Core>
 
 namespace tracked_planner::terrain {
 

@@ -1,7 +1,7 @@
 #pragma once
 
-#include <Eigen/Core>
 #include <octomap/OcTree.h>
+#include <Eigen/Core>
 
 #include "tracked_planner/terrain/map_loader.h"
 

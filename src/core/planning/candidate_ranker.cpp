@@ -6,8 +6,8 @@ namespace tracked_planner::planning {
 
 CandidateRanker::CandidateRanker(const ompl::control::SpaceInformation* si,
                                  const PhysicsStateSpace* space,
-                                 std::shared_ptr<const traversability::Heuristic> heuristic,
-                                 int k, std::shared_ptr<WorkerPool> workers,
+                                 std::shared_ptr<const traversability::Heuristic> heuristic, int k,
+                                 std::shared_ptr<WorkerPool> workers,
                                  std::shared_ptr<SearchStats> stats)
     : si_(si),
       space_(space),
@@ -25,19 +25,22 @@ CandidateRanker::CandidateRanker(const ompl::control::SpaceInformation* si,
 }
 
 CandidateRanker::~CandidateRanker() {
-  for (auto* c : controls_) si_->freeControl(c);
-  for (auto* s : results_) si_->freeState(s);
+  for (auto* c : controls_)
+    si_->freeControl(c);
+  for (auto* s : results_)
+    si_->freeState(s);
 }
 
 CandidateRanker::Choice CandidateRanker::choose(const ompl::base::State* source,
-                                 ompl::control::Control* control, ompl::base::State* dest) {
+                                                ompl::control::Control* control,
+                                                ompl::base::State* dest) {
   const std::size_t k = controls_.size();
   const unsigned min_steps = si_->getMinControlDuration();
   const unsigned max_steps = si_->getMaxControlDuration();
   for (std::size_t i = 0; i < k; ++i) {
     sampler_->sample(controls_[i]);
-    durations_[i] = static_cast<unsigned>(rng_.uniformInt(static_cast<int>(min_steps),
-                                                          static_cast<int>(max_steps)));
+    durations_[i] = static_cast<unsigned>(
+        rng_.uniformInt(static_cast<int>(min_steps), static_cast<int>(max_steps)));
   }
   workers_->parallelFor(k, [&](std::size_t i) {
     valid_steps_[i] = si_->propagateWhileValid(source, controls_[i],

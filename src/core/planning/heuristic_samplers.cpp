@@ -8,7 +8,9 @@ HeuristicControlSampler::HeuristicControlSampler(const ompl::control::ControlSpa
       ranker_(ranker),
       uniform_(space->allocDefaultControlSampler()) {}
 
-void HeuristicControlSampler::sample(ompl::control::Control* control) { uniform_->sample(control); }
+void HeuristicControlSampler::sample(ompl::control::Control* control) {
+  uniform_->sample(control);
+}
 
 void HeuristicControlSampler::sampleNext(ompl::control::Control* control,
                                          const ompl::control::Control* /*previous*/,

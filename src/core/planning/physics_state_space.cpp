@@ -39,7 +39,8 @@ class ChassisPositionSampler : public ob::StateSampler {
   void fill(ob::State* state, const Eigen::Vector3d& p) const {
     double* v = PhysicsStateSpace::snapshot(state);
     std::fill(v, v + space_->getDimension(), 0.0);
-    for (int i = 0; i < 3; ++i) v[PhysicsStateSpace::kChassisPosition + i] = p[i];
+    for (int i = 0; i < 3; ++i)
+      v[PhysicsStateSpace::kChassisPosition + i] = p[i];
     v[PhysicsStateSpace::kChassisQuaternion] = 1.0;
   }
 

@@ -33,7 +33,8 @@ const std::map<std::string, Maker>& makers() {
 
 std::vector<std::string> plannerNames() {
   std::vector<std::string> names;
-  for (const auto& [name, make] : makers()) names.push_back(name);
+  for (const auto& [name, make] : makers())
+    names.push_back(name);
   return names;
 }
 
@@ -43,7 +44,8 @@ ompl::base::PlannerPtr makePlanner(const std::string& name,
   const auto it = makers().find(name);
   if (it == makers().end()) {
     std::string known;
-    for (const auto& n : plannerNames()) known += (known.empty() ? "" : ", ") + n;
+    for (const auto& n : plannerNames())
+      known += (known.empty() ? "" : ", ") + n;
     throw Error(Status::kInvalidInput, "unknown planner '" + name + "' (known: " + known + ")");
   }
   ompl::base::PlannerPtr planner = it->second(si);
@@ -52,9 +54,10 @@ ompl::base::PlannerPtr makePlanner(const std::string& name,
       std::vector<std::string> names;
       planner->params().getParamNames(names);
       std::string known;
-      for (const auto& n : names) known += (known.empty() ? "" : ", ") + n;
-      throw Error(Status::kInvalidInput, "planner '" + name + "' has no parameter '" + key +
-                                             "' (known: " + known + ")");
+      for (const auto& n : names)
+        known += (known.empty() ? "" : ", ") + n;
+      throw Error(Status::kInvalidInput,
+                  "planner '" + name + "' has no parameter '" + key + "' (known: " + known + ")");
     }
     bool accepted = false;
     try {

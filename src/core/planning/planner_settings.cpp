@@ -57,24 +57,41 @@ PlannerSettings loadPlannerSettings(const std::string& path) {
     const std::string key = item.first.as<std::string>();
     const YAML::Node& v = item.second;
     try {
-      if (key == "planner") s.planner = v.as<std::string>();
-      else if (key == "controls_per_step") s.controls_per_step = v.as<int>();
-      else if (key == "use_heuristic") s.use_heuristic = v.as<bool>();
-      else if (key == "model") s.model = physics::modelTypeFromString(v.as<std::string>());
-      else if (key == "time_limit") s.time_limit = v.as<double>();
-      else if (key == "seed") s.seed = v.as<std::uint32_t>();
-      else if (key == "goal_radius") s.goal_radius = v.as<double>();
-      else if (key == "propagation_step") s.propagation_step = v.as<double>();
-      else if (key == "min_control_steps") s.min_control_steps = v.as<int>();
-      else if (key == "max_control_steps") s.max_control_steps = v.as<int>();
-      else if (key == "workers") s.workers = v.as<int>();
-      else if (key == "max_roll_deg") s.max_roll_deg = v.as<double>();
-      else if (key == "max_pitch_deg") s.max_pitch_deg = v.as<double>();
-      else if (key == "reject_chassis_contact") s.reject_chassis_contact = v.as<bool>();
-      else if (key == "map_margin") s.map_margin = v.as<double>();
-      else if (key == "max_tree_states") s.max_tree_states = v.as<std::size_t>();
+      if (key == "planner")
+        s.planner = v.as<std::string>();
+      else if (key == "controls_per_step")
+        s.controls_per_step = v.as<int>();
+      else if (key == "use_heuristic")
+        s.use_heuristic = v.as<bool>();
+      else if (key == "model")
+        s.model = physics::modelTypeFromString(v.as<std::string>());
+      else if (key == "time_limit")
+        s.time_limit = v.as<double>();
+      else if (key == "seed")
+        s.seed = v.as<std::uint32_t>();
+      else if (key == "goal_radius")
+        s.goal_radius = v.as<double>();
+      else if (key == "propagation_step")
+        s.propagation_step = v.as<double>();
+      else if (key == "min_control_steps")
+        s.min_control_steps = v.as<int>();
+      else if (key == "max_control_steps")
+        s.max_control_steps = v.as<int>();
+      else if (key == "workers")
+        s.workers = v.as<int>();
+      else if (key == "max_roll_deg")
+        s.max_roll_deg = v.as<double>();
+      else if (key == "max_pitch_deg")
+        s.max_pitch_deg = v.as<double>();
+      else if (key == "reject_chassis_contact")
+        s.reject_chassis_contact = v.as<bool>();
+      else if (key == "map_margin")
+        s.map_margin = v.as<double>();
+      else if (key == "max_tree_states")
+        s.max_tree_states = v.as<std::size_t>();
       else if (key == "planner_params") {
-        for (const auto& p : v) s.planner_params[p.first.as<std::string>()] = p.second.as<std::string>();
+        for (const auto& p : v)
+          s.planner_params[p.first.as<std::string>()] = p.second.as<std::string>();
       } else {
         throw Error(Status::kInvalidInput, path + ": unknown key planner." + key);
       }

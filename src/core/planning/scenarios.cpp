@@ -14,7 +14,7 @@ struct Definition {
 
 // The worlds' own conventional goals (x = 5 m) except flat-far, 10 m down the flat.
 constexpr Definition kSuite[] = {
-    {"flat-far", "flat", 10.0}, {"step", "step", 5.0},       {"stairs", "stairs", 5.0},
+    {"flat-far", "flat", 10.0},        {"step", "step", 5.0},     {"stairs", "stairs", 5.0},
     {"ramp-to-platform", "ramp", 5.0}, {"rubble", "rubble", 5.0}, {"two-level", "two_level", 5.0},
 };
 
@@ -22,7 +22,8 @@ constexpr Definition kSuite[] = {
 
 std::vector<std::string> scenarioNames() {
   std::vector<std::string> names;
-  for (const auto& d : kSuite) names.emplace_back(d.name);
+  for (const auto& d : kSuite)
+    names.emplace_back(d.name);
   return names;
 }
 
@@ -41,7 +42,8 @@ LoadedScenario loadScenario(const std::string& name) {
     return loaded;
   }
   std::string known;
-  for (const auto& n : scenarioNames()) known += (known.empty() ? "" : ", ") + n;
+  for (const auto& n : scenarioNames())
+    known += (known.empty() ? "" : ", ") + n;
   throw Error(Status::kInvalidInput, "unknown scenario '" + name + "' (known: " + known + ")");
 }
 

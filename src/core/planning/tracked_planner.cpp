@@ -99,8 +99,7 @@ PlanResult TrackedPlanner::plan(const PlanRequest& request, const PlanCallbacks&
   }
 }
 
-PlanResult TrackedPlanner::planOrThrow(const PlanRequest& request,
-                                       const PlanCallbacks& callbacks) {
+PlanResult TrackedPlanner::planOrThrow(const PlanRequest& request, const PlanCallbacks& callbacks) {
   const PlannerSettings& s = request.settings;
   validate(s);
   requireFinite(request.start, Status::kInvalidStart, "start");
@@ -115,8 +114,8 @@ PlanResult TrackedPlanner::planOrThrow(const PlanRequest& request,
   ompl::RNG::setSeed(s.seed == 0 ? 1 : s.seed);
   ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
 
-  auto heuristic = std::make_shared<const traversability::Heuristic>(graph(), request.goal,
-                                                                     s.goal_radius);
+  auto heuristic =
+      std::make_shared<const traversability::Heuristic>(graph(), request.goal, s.goal_radius);
   result.goal = heuristic->goal();
 
   auto make_sim = [this, model = s.model] {
@@ -132,9 +131,8 @@ PlanResult TrackedPlanner::planOrThrow(const PlanRequest& request,
   }
 
   // --- OMPL problem over the physical state ---
-  auto space = std::make_shared<PhysicsStateSpace>(start_sim.snapshotSize(),
-                                                   chassisBounds(*map_, s.map_margin),
-                                                   ground_offset);
+  auto space = std::make_shared<PhysicsStateSpace>(
+      start_sim.snapshotSize(), chassisBounds(*map_, s.map_margin), ground_offset);
   auto cspace = std::make_shared<oc::RealVectorControlSpace>(space, 2);
   {
     ob::RealVectorBounds b(2);
@@ -171,9 +169,10 @@ PlanResult TrackedPlanner::planOrThrow(const PlanRequest& request,
       return std::make_shared<HeuristicDirectedControlSampler>(info, r);
     });
   } else {
-    si->setDirectedControlSamplerAllocator([k = s.controls_per_step](const oc::SpaceInformation* info) {
-      return std::make_shared<oc::SimpleDirectedControlSampler>(info, static_cast<unsigned>(k));
-    });
+    si->setDirectedControlSamplerAllocator(
+        [k = s.controls_per_step](const oc::SpaceInformation* info) {
+          return std::make_shared<oc::SimpleDirectedControlSampler>(info, static_cast<unsigned>(k));
+        });
   }
   si->setup();
 
@@ -196,8 +195,10 @@ PlanResult TrackedPlanner::planOrThrow(const PlanRequest& request,
   auto last_report = t0;
   bool cancelled = false;
   bool capped = false;
-  const std::size_t max_expansions = s.max_tree_states /
-      (s.planner == "rrt" || s.planner == "sst" ? 1 : static_cast<std::size_t>(s.max_control_steps));
+  const std::size_t max_expansions =
+      s.max_tree_states / (s.planner == "rrt" || s.planner == "sst"
+                               ? 1
+                               : static_cast<std::size_t>(s.max_control_steps));
   const ob::PlannerTerminationCondition ptc([&] {
     const auto now = Clock::now();
     if (callbacks.progress && now - last_report >= std::chrono::seconds(1)) {
@@ -206,8 +207,9 @@ PlanResult TrackedPlanner::planOrThrow(const PlanRequest& request,
                           stats->best_h.load()});
     }
     if (callbacks.cancel != nullptr && callbacks.cancel->load()) cancelled = true;
-    const std::size_t expansions =
-        s.use_heuristic ? stats->expansions.load() : propagator->propagations() / s.max_control_steps;
+    const std::size_t expansions = s.use_heuristic
+                                       ? stats->expansions.load()
+                                       : propagator->propagations() / s.max_control_steps;
     if (expansions >= max_expansions) capped = true;
     return cancelled || capped || secondsSince(t0) >= s.time_limit;
   });
@@ -267,8 +269,8 @@ PlanResult TrackedPlanner::planOrThrow(const PlanRequest& request,
     result.message = "exact solution";
   } else if (approximate) {
     result.status = Status::kApproximateSolution;
-    result.message = why_stopped + "; best motion ends " +
-                     std::to_string(result.goal_distance_m) + " m from the goal";
+    result.message = why_stopped + "; best motion ends " + std::to_string(result.goal_distance_m) +
+                     " m from the goal";
   } else {
     result.status = Status::kTimeout;
     result.message = why_stopped + " without a solution";

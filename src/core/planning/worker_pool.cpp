@@ -3,7 +3,8 @@
 namespace tracked_planner::planning {
 
 WorkerPool::WorkerPool(int workers) {
-  for (int i = 1; i < workers; ++i) threads_.emplace_back([this] { workerLoop(); });
+  for (int i = 1; i < workers; ++i)
+    threads_.emplace_back([this] { workerLoop(); });
 }
 
 WorkerPool::~WorkerPool() {
@@ -12,7 +13,8 @@ WorkerPool::~WorkerPool() {
     stop_ = true;
   }
   wake_.notify_all();
-  for (auto& t : threads_) t.join();
+  for (auto& t : threads_)
+    t.join();
 }
 
 void WorkerPool::runIterations() {
@@ -42,7 +44,8 @@ void WorkerPool::workerLoop() {
 
 void WorkerPool::parallelFor(std::size_t count, const std::function<void(std::size_t)>& fn) {
   if (threads_.empty() || count <= 1) {
-    for (std::size_t i = 0; i < count; ++i) fn(i);
+    for (std::size_t i = 0; i < count; ++i)
+      fn(i);
     return;
   }
   {

@@ -17,7 +17,9 @@ constexpr double kPi = 3.14159265358979323846;
 constexpr double kFeatureX = 2.0;  // every feature begins here (convention)
 constexpr double kGoalX = 5.0;
 
-double deg2rad(double deg) { return deg * kPi / 180.0; }
+double deg2rad(double deg) {
+  return deg * kPi / 180.0;
+}
 
 void requireRange(const WorldSpec& spec, const std::string& key, double value, double lo,
                   double hi) {
@@ -35,8 +37,8 @@ double uniform(std::mt19937& rng, double lo, double hi) {
 }
 
 // Scatters seeded rotated blocks over a rectangle, on top of whatever is there.
-void scatterRubble(HeightMapBuilder& map, std::uint32_t seed, double density, double x0,
-                   double x1, double y0, double y1, double base, double max_height) {
+void scatterRubble(HeightMapBuilder& map, std::uint32_t seed, double density, double x0, double x1,
+                   double y0, double y1, double base, double max_height) {
   std::mt19937 rng(seed);
   const double mean_area = 0.3 * 0.3;
   const int count = static_cast<int>(std::round(density * (x1 - x0) * (y1 - y0) / mean_area));
@@ -119,8 +121,8 @@ const std::map<std::string, Generator>& generators() {
          const double density = spec.get("density", 0.35);
          requireRange(spec, "seed", seed, 0, 4294967295.0);
          requireRange(spec, "density", density, 0.0, 3.0);
-         scatterRubble(map, static_cast<std::uint32_t>(seed), density, kFeatureX, 4.5, -2.5,
-                       2.5, 0.0, 0.15);
+         scatterRubble(map, static_cast<std::uint32_t>(seed), density, kFeatureX, 4.5, -2.5, 2.5,
+                       0.0, 0.15);
        }},
       {"two_level",
        [](WorldSpec& spec, HeightMapBuilder& map) {
@@ -134,9 +136,11 @@ const std::map<std::string, Generator>& generators() {
                        "builtin world 'two_level': the ramp must end before x = 4.8 m");
          }
          // A ramp 4 m wide up to an upper floor 0.2 m thick with open ground beneath it.
-         map.raise([=](double x, double y) { return x >= kFeatureX && x < top_x + 0.05 &&
-                                                    std::abs(y) < 2.0; },
-                   [=](double x, double) { return std::min(height, (x - kFeatureX) * std::tan(angle)); });
+         map.raise(
+             [=](double x, double y) {
+               return x >= kFeatureX && x < top_x + 0.05 && std::abs(y) < 2.0;
+             },
+             [=](double x, double) { return std::min(height, (x - kFeatureX) * std::tan(angle)); });
          map.addSlab(Eigen::Vector3d(top_x, -1e9, height - 0.2), Eigen::Vector3d(1e9, 1e9, height));
        }},
       {"rescue",
@@ -147,11 +151,13 @@ const std::map<std::string, Generator>& generators() {
          // 0.1 m step, three stairs of 0.1 m and a rubble field on the top platform.
          const double ramp_angle = deg2rad(14.0);
          const double ramp_end = 3.2;
-         map.raise([=](double x, double y) { return x >= kFeatureX && x < ramp_end && std::abs(y) < 1.2; },
+         map.raise([=](double x,
+                       double y) { return x >= kFeatureX && x < ramp_end && std::abs(y) < 1.2; },
                    [=](double x, double) { return (x - kFeatureX) * std::tan(ramp_angle); });
          map.raiseBox(ramp_end, 1e9, -1e9, 1e9, 0.3);
          map.raiseBox(4.4, 1e9, -1e9, 1e9, 0.4);
-         for (int k = 0; k < 3; ++k) map.raiseBox(6.0 + 0.3 * k, 1e9, -1e9, 1e9, 0.5 + 0.1 * k);
+         for (int k = 0; k < 3; ++k)
+           map.raiseBox(6.0 + 0.3 * k, 1e9, -1e9, 1e9, 0.5 + 0.1 * k);
          scatterRubble(map, static_cast<std::uint32_t>(seed), 0.3, 7.3, 8.8, -2.5, 2.5, 0.7, 0.12);
        }},
   };
@@ -162,7 +168,8 @@ const std::map<std::string, Generator>& generators() {
 
 std::vector<std::string> builtinWorldNames() {
   std::vector<std::string> names;
-  for (const auto& [name, gen] : generators()) names.push_back(name);
+  for (const auto& [name, gen] : generators())
+    names.push_back(name);
   return names;
 }
 
@@ -175,7 +182,8 @@ BuiltinWorld makeBuiltinWorld(const std::string& text, double resolution) {
   const auto it = generators().find(spec.name());
   if (it == generators().end()) {
     std::string known;
-    for (const auto& name : builtinWorldNames()) known += (known.empty() ? "" : ", ") + name;
+    for (const auto& name : builtinWorldNames())
+      known += (known.empty() ? "" : ", ") + name;
     throw Error(Status::kInvalidInput,
                 "unknown builtin world '" + spec.name() + "' (known: " + known + ")");
   }

@@ -28,8 +28,8 @@ std::shared_ptr<octomap::OcTree> loadMap(const std::string& source, const MapLoa
   if (ext == ".bt" || ext == ".ot") return readOctreeFile(source);
   if (ext == ".pcd" || ext == ".ply") return loadPointCloud(source, options);
   if (ext == ".stl") return loadMesh(source, options);
-  throw Error(Status::kInvalidInput,
-              source + ": unknown map format '" + ext + "' (use .bt, .ot, .pcd, .ply, .stl or builtin:NAME)");
+  throw Error(Status::kInvalidInput, source + ": unknown map format '" + ext +
+                                         "' (use .bt, .ot, .pcd, .ply, .stl or builtin:NAME)");
 }
 
 }  // namespace tracked_planner::terrain

@@ -24,7 +24,9 @@ class QuietCerr {
   std::streambuf* saved_;
 };
 
-[[noreturn]] void fail(const std::string& message) { throw Error(Status::kInvalidInput, message); }
+[[noreturn]] void fail(const std::string& message) {
+  throw Error(Status::kInvalidInput, message);
+}
 
 void checkResolution(double resolution, const std::string& where) {
   if (!std::isfinite(resolution) || resolution <= 0.0) {
@@ -97,8 +99,8 @@ std::shared_ptr<octomap::OcTree> readOctreeFile(const std::string& path) {
   std::ifstream file(path, std::ios::binary);
   if (!file) fail(path + ": cannot open file");
   const bool binary = ext == ".bt";
-  const FileHeader header = readHeader(
-      file, binary ? "# Octomap OcTree binary file" : "# Octomap OcTree file", path);
+  const FileHeader header =
+      readHeader(file, binary ? "# Octomap OcTree binary file" : "# Octomap OcTree file", path);
   if (header.id != "OcTree") {
     fail(path + ": octree class '" + header.id + "' is not supported (only OcTree)");
   }

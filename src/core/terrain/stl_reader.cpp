@@ -34,7 +34,8 @@ TriangleMesh parseBinary(const std::string& bytes, const std::string& path) {
     float f[12];
     std::memcpy(f, p, sizeof(f));
     std::array<Eigen::Vector3d, 3> t;
-    for (int v = 0; v < 3; ++v) t[v] = Eigen::Vector3d(f[3 + 3 * v], f[4 + 3 * v], f[5 + 3 * v]);
+    for (int v = 0; v < 3; ++v)
+      t[v] = Eigen::Vector3d(f[3 + 3 * v], f[4 + 3 * v], f[5 + 3 * v]);
     checkFinite(t, path);
     mesh.triangles.push_back(t);
   }

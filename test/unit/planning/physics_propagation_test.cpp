@@ -94,7 +94,8 @@ TEST(PhysicsPropagator, PropagationIsASimulationAndIsDeterministic) {
     c = next;
   }
   for (std::size_t i = 0; i < f.space->snapshotSize(); ++i) {
-    ASSERT_EQ(PhysicsStateSpace::snapshot(a.get())[i], PhysicsStateSpace::snapshot(c.get())[i]) << i;
+    ASSERT_EQ(PhysicsStateSpace::snapshot(a.get())[i], PhysicsStateSpace::snapshot(c.get())[i])
+        << i;
   }
   f.si->freeControl(u);
 }

@@ -59,7 +59,8 @@ ompl::control::SpaceInformationPtr tinySpace() {
 
 TEST(PlannerFactory, EveryNameBuildsAndUnknownOnesAreTypedErrors) {
   const auto si = tinySpace();
-  for (const auto& name : plannerNames()) EXPECT_NE(makePlanner(name, si), nullptr) << name;
+  for (const auto& name : plannerNames())
+    EXPECT_NE(makePlanner(name, si), nullptr) << name;
   try {
     makePlanner("astar", si);
     ADD_FAILURE() << "unknown planner accepted";

@@ -46,9 +46,13 @@ void expectSolved(const std::string& name) {
   }
 }
 
-TEST(TrackedPlanner, FlatFarIsSolvedValidatedAndDeterministic) { expectSolved("flat-far"); }
+TEST(TrackedPlanner, FlatFarIsSolvedValidatedAndDeterministic) {
+  expectSolved("flat-far");
+}
 
-TEST(TrackedPlanner, StepIsSolvedValidatedAndDeterministic) { expectSolved("step"); }
+TEST(TrackedPlanner, StepIsSolvedValidatedAndDeterministic) {
+  expectSolved("step");
+}
 
 class BadRequests : public ::testing::Test {
  protected:
@@ -70,15 +74,21 @@ TEST_F(BadRequests, EachGetsItsTypedStatusAndAMessage) {
     Status expected;
   };
   const Case cases[] = {
-      {"unknown planner", [](PlanRequest& r) { r.settings.planner = "astar"; }, Status::kInvalidInput},
+      {"unknown planner", [](PlanRequest& r) { r.settings.planner = "astar"; },
+       Status::kInvalidInput},
       {"k = 0", [](PlanRequest& r) { r.settings.controls_per_step = 0; }, Status::kInvalidInput},
       {"time limit 0", [](PlanRequest& r) { r.settings.time_limit = 0.0; }, Status::kInvalidInput},
       {"NaN goal", [](PlanRequest& r) { r.goal.x() = std::nan(""); }, Status::kInvalidGoal},
       {"NaN start", [](PlanRequest& r) { r.start.y() = std::nan(""); }, Status::kInvalidStart},
-      {"goal in the air", [](PlanRequest& r) { r.goal = Eigen::Vector3d(5.0, 0.0, 3.0); }, Status::kInvalidGoal},
-      {"goal off the map", [](PlanRequest& r) { r.goal = Eigen::Vector3d(50.0, 0.0, 0.0); }, Status::kInvalidGoal},
-      {"start inside the step", [](PlanRequest& r) { r.start = Eigen::Vector4d(3.0, 0.0, -0.1, 0.0); }, Status::kInvalidStart},
-      {"start off the map", [](PlanRequest& r) { r.start = Eigen::Vector4d(40.0, 0.0, 0.0, 0.0); }, Status::kInvalidStart},
+      {"goal in the air", [](PlanRequest& r) { r.goal = Eigen::Vector3d(5.0, 0.0, 3.0); },
+       Status::kInvalidGoal},
+      {"goal off the map", [](PlanRequest& r) { r.goal = Eigen::Vector3d(50.0, 0.0, 0.0); },
+       Status::kInvalidGoal},
+      {"start inside the step",
+       [](PlanRequest& r) { r.start = Eigen::Vector4d(3.0, 0.0, -0.1, 0.0); },
+       Status::kInvalidStart},
+      {"start off the map", [](PlanRequest& r) { r.start = Eigen::Vector4d(40.0, 0.0, 0.0, 0.0); },
+       Status::kInvalidStart},
   };
   for (const auto& c : cases) {
     const PlanResult r = planWith(c.mutate);
@@ -93,7 +103,8 @@ TEST(TrackedPlanner, IsolatedGoalIsUnreachableAndAGoalInsideItInvalid) {
   auto world = terrain::makeBuiltinWorld("flat", 0.05);
   for (double x = 4.025; x < 6.0; x += 0.05) {
     for (double y = -0.975; y < 1.0; y += 0.05) {
-      for (double z = 0.025; z < 1.0; z += 0.05) world.tree->updateNode(x, y, z, true);
+      for (double z = 0.025; z < 1.0; z += 0.05)
+        world.tree->updateNode(x, y, z, true);
     }
   }
   TrackedPlanner planner(world.tree, test::shippedRobot(), test::shippedTraversability());

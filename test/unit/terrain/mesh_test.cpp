@@ -15,9 +15,10 @@ namespace {
 
 // The 12 triangles of the axis-aligned box [lo, hi].
 std::vector<std::array<Eigen::Vector3d, 3>> boxTriangles(const Eigen::Vector3d& lo,
-                                                        const Eigen::Vector3d& hi) {
+                                                         const Eigen::Vector3d& hi) {
   auto v = [&](int i) {
-    return Eigen::Vector3d(i & 1 ? hi.x() : lo.x(), i & 2 ? hi.y() : lo.y(), i & 4 ? hi.z() : lo.z());
+    return Eigen::Vector3d(i & 1 ? hi.x() : lo.x(), i & 2 ? hi.y() : lo.y(),
+                           i & 4 ? hi.z() : lo.z());
   };
   const int faces[6][4] = {{0, 1, 3, 2}, {4, 5, 7, 6}, {0, 1, 5, 4},
                            {2, 3, 7, 6}, {0, 2, 6, 4}, {1, 3, 7, 5}};
@@ -36,7 +37,8 @@ std::string binaryStl(const std::vector<std::array<Eigen::Vector3d, 3>>& tris) {
   for (const auto& t : tris) {
     float f[12] = {0, 0, 0};
     for (int i = 0; i < 3; ++i) {
-      for (int k = 0; k < 3; ++k) f[3 + 3 * i + k] = static_cast<float>(t[i][k]);
+      for (int k = 0; k < 3; ++k)
+        f[3 + 3 * i + k] = static_cast<float>(t[i][k]);
     }
     out.append(reinterpret_cast<const char*>(f), sizeof(f));
     out.append(2, '\0');
@@ -49,7 +51,8 @@ std::string asciiStl(const std::vector<std::array<Eigen::Vector3d, 3>>& tris) {
   out << "solid box\n";
   for (const auto& t : tris) {
     out << "facet normal 0 0 0\nouter loop\n";
-    for (const auto& v : t) out << "vertex " << v.x() << " " << v.y() << " " << v.z() << "\n";
+    for (const auto& v : t)
+      out << "vertex " << v.x() << " " << v.y() << " " << v.z() << "\n";
     out << "endloop\nendfacet\n";
   }
   out << "endsolid box\n";
@@ -73,7 +76,8 @@ TEST(MeshVoxelizer, BinaryAndAsciiBoxesVoxeliseToTheirBoundingBox) {
   const auto tris = boxTriangles(kLo, kHi);
   MapLoadOptions options;
   options.resolution = 0.05;
-  for (const auto& path : {dir.write("b.stl", binaryStl(tris)), dir.write("a.stl", asciiStl(tris))}) {
+  for (const auto& path :
+       {dir.write("b.stl", binaryStl(tris)), dir.write("a.stl", asciiStl(tris))}) {
     const auto tree = loadMap(path, options);
     const MapSummary s = summarizeMap(*tree);
     expectBoundingBox(s, kLo, kHi, 0.05);
@@ -104,7 +108,8 @@ TEST(MeshVoxelizer, MalformedFilesAreRejected) {
            {"empty.stl", ""},
            {"cut.stl", good.substr(0, good.size() - 7)},
            {"nofacet.stl", "solid x\nendsolid x\n"},
-           {"short.stl", "solid x\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nendloop\nendfacet\n"}}) {
+           {"short.stl",
+            "solid x\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nendloop\nendfacet\n"}}) {
     try {
       loadMap(dir.write(name, content));
       ADD_FAILURE() << name << " was accepted";

@@ -20,7 +20,9 @@ std::string serialise(const octomap::OcTree& tree) {
   return out.str();
 }
 
-std::shared_ptr<octomap::OcTree> world() { return makeBuiltinWorld("step", 0.1).tree; }
+std::shared_ptr<octomap::OcTree> world() {
+  return makeBuiltinWorld("step", 0.1).tree;
+}
 
 TEST(OctreeIo, BinaryAndFullFilesRoundTrip) {
   test::TempDir dir;

@@ -116,7 +116,8 @@ TEST(PointCloudLoader, BadOptionsAreRejected) {
 TEST(PointCloudLoader, VoxelFilterMergesNearbyPoints) {
   test::TempDir dir;
   pcl::PointCloud<pcl::PointXYZ> cloud;
-  for (int i = 0; i < 100; ++i) cloud.push_back({0.001f * i, 0.0f, 0.0f});
+  for (int i = 0; i < 100; ++i)
+    cloud.push_back({0.001f * i, 0.0f, 0.0f});
   pcl::io::savePCDFileBinary(dir.file("dense.pcd"), cloud);
   MapLoadOptions options;
   options.resolution = 0.01;
