@@ -29,7 +29,7 @@ world:
   max_correcting_vel: 2.0    # cap on penetration correction (m/s)
   max_contacts_per_geom: 4   # contacts kept per robot geom against the terrain
   settle_time: 1.0           # settling after placing the robot (s)
-  deterministic: true        # serialise steps across threads for bitwise reproducibility
+  deterministic: true        # seed every step: bitwise reproducible on any thread
   belt_slip: 3.5e-3          # surface model: longitudinal belt slip (m/s per N), matched to the chain
   materials:                 # mu along the track (fdir1), mu2 across
     track_terrain: {mu: 0.8, mu2: 0.6, soft_erp: 0.8, soft_cfm: 1.0e-5}

@@ -9,10 +9,11 @@ namespace tracked_planner::physics {
 /// Every physics object calls it in its constructor, so any thread may create a Simulation.
 void ensureOdeThread();
 
-/// @brief Process-wide lock held around each world step when WorldSettings::deterministic.
+/// @brief Process-wide lock held around each deterministic world step when ODE's generator is
+/// not the per-thread one (see ode_random.h).
 ///
-/// QuickStep shuffles its rows with ODE's single global random seed; resetting that seed before
-/// each step under this lock makes every step a pure function of the world state.
+/// QuickStep shuffles its rows with ODE's random seed; if that seed is global, resetting it
+/// before each step under this lock keeps every step a pure function of the world state.
 std::mutex& odeStepMutex();
 
 }  // namespace tracked_planner::physics

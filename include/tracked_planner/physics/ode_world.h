@@ -38,8 +38,9 @@ class OdeWorld {
 
   /// @brief Advances one fixed step (QuickStep) and empties the step group.
   ///
-  /// `seed` seeds QuickStep's row shuffling for this step (ODE's global generator, reset under a
-  /// process-wide lock when settings().deterministic): a function of the simulated time makes
+  /// `seed` seeds QuickStep's row shuffling for this step when settings().deterministic (on the
+  /// calling thread's generator, see ode_random.h; under a process-wide lock if that generator
+  /// is not in effect): a function of the simulated time makes
   /// the step reproducible, and varying it between steps keeps one fixed row order from
   /// biasing every step the same way.
   void step(unsigned long seed);

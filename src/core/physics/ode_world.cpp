@@ -2,6 +2,7 @@
 
 #include <mutex>
 
+#include "tracked_planner/physics/ode_random.h"
 #include "tracked_planner/physics/ode_runtime.h"
 
 namespace tracked_planner::physics {
@@ -59,11 +60,14 @@ void OdeWorld::addContact(const dContactGeom& geom, dBodyID b1, dBodyID b2,
 }
 
 void OdeWorld::step(unsigned long seed) {
-  if (settings_.deterministic) {
-    std::lock_guard<std::mutex> lock(odeStepMutex());
+  if (!settings_.deterministic) {
+    dWorldQuickStep(world_, settings_.step);
+  } else if (odeRandomIsThreadLocal()) {
     dRandSetSeed(seed);
     dWorldQuickStep(world_, settings_.step);
   } else {
+    std::lock_guard<std::mutex> lock(odeStepMutex());
+    dRandSetSeed(seed);
     dWorldQuickStep(world_, settings_.step);
   }
   dJointGroupEmpty(step_group_);
