@@ -61,7 +61,13 @@ class OctreeTerrain {
   Eigen::Vector3d surfaceNormal(const Eigen::Vector3d& centre, double size, unsigned depth);
 
  private:
+  /// Keys of the leaves `aabb` (ODE layout) can touch, clipped to the map; false if none.
+  bool queryKeys(const dReal aabb[6], octomap::OcTreeKey* lo, octomap::OcTreeKey* hi) const;
+
   std::shared_ptr<const octomap::OcTree> tree_;
+  bool has_leaves_ = false;
+  Eigen::Vector3d min_ = Eigen::Vector3d::Zero();  // metric bounds of the leaves
+  Eigen::Vector3d max_ = Eigen::Vector3d::Zero();
   dGeomID geom_ = nullptr;
   dGeomID scratch_ = nullptr;
   int max_contacts_ = 4;

@@ -93,6 +93,15 @@ OctreeTerrain::OctreeTerrain(std::shared_ptr<const octomap::OcTree> tree, dSpace
   *static_cast<OctreeTerrain**>(dGeomGetClassData(geom_)) = this;
   if (space) dSpaceAdd(space, geom_);
   scratch_ = dCreateBox(nullptr, 1, 1, 1);
+  // The const OcTree recomputes its metric bounds by visiting every leaf on each call: once.
+  has_leaves_ = tree_->size() > 0;
+  if (has_leaves_) {
+    double x0, y0, z0, x1, y1, z1;
+    tree_->getMetricMin(x0, y0, z0);
+    tree_->getMetricMax(x1, y1, z1);
+    min_ = Eigen::Vector3d(x0, y0, z0);
+    max_ = Eigen::Vector3d(x1, y1, z1);
+  }
 }
 
 OctreeTerrain::~OctreeTerrain() {
@@ -102,15 +111,36 @@ OctreeTerrain::~OctreeTerrain() {
 }
 
 void OctreeTerrain::bounds(Eigen::Vector3d* min, Eigen::Vector3d* max) const {
-  if (tree_->size() == 0) {
-    *min = *max = Eigen::Vector3d::Zero();
-    return;
+  *min = min_;
+  *max = max_;
+}
+
+bool OctreeTerrain::queryKeys(const dReal aabb[6], octomap::OcTreeKey* lo,
+                              octomap::OcTreeKey* hi) const {
+  if (!has_leaves_) return false;
+  // octomap's bbx iterator built from coordinates outside the tree's key range is neither a
+  // leaf nor end() (it keeps the root on its stack with a null tree, and dereferencing it
+  // crashes), and its (int) cast of a huge or NaN coordinate is undefined: clip the box to
+  // the map's own bounds here and hand the iterator keys, which are always valid.
+  const double inv = 1.0 / tree_->getResolution();  // octomap's resolution_factor
+  const double centre = static_cast<double>(1u << (tree_->getTreeDepth() - 1));
+  const double top = 2.0 * centre - 1.0;
+  // Coordinates go through float as octomap's point3d does, so in-range queries visit exactly
+  // the leaves they always did.
+  auto key = [&](double x) {
+    return std::clamp(std::floor(inv * static_cast<double>(static_cast<float>(x))) + centre, 0.0,
+                      top);
+  };
+  for (int k = 0; k < 3; ++k) {
+    const double a = aabb[2 * k], b = aabb[2 * k + 1];
+    if (!(a <= b)) return false;                   // NaN (a flung or broken body)
+    if (b < min_[k] || a > max_[k]) return false;  // no leaf there (also +-infinity)
+    const double ka = key(std::max(a, min_[k]));
+    const double kb = key(std::min(b, max_[k]));
+    (*lo)[k] = static_cast<octomap::key_type>(ka);
+    (*hi)[k] = static_cast<octomap::key_type>(kb);
   }
-  double x0, y0, z0, x1, y1, z1;
-  tree_->getMetricMin(x0, y0, z0);
-  tree_->getMetricMax(x1, y1, z1);
-  *min = Eigen::Vector3d(x0, y0, z0);
-  *max = Eigen::Vector3d(x1, y1, z1);
+  return true;
 }
 
 bool OctreeTerrain::occupied(const Eigen::Vector3d& p) const {
@@ -160,8 +190,8 @@ int OctreeTerrain::collide(dGeomID other, int max_contacts, dContactGeom* contac
       axes[k] = Eigen::Vector3d(r[k], r[4 + k], r[8 + k]);
   }
   buffer_.clear();
-  const octomap::point3d lo(aabb[0], aabb[2], aabb[4]);
-  const octomap::point3d hi(aabb[1], aabb[3], aabb[5]);
+  octomap::OcTreeKey lo, hi;
+  if (!queryKeys(aabb, &lo, &hi)) return 0;
   for (auto it = tree_->begin_leafs_bbx(lo, hi), end = tree_->end_leafs_bbx(); it != end; ++it) {
     if (!tree_->isNodeOccupied(*it)) continue;
     ++stats_.leaves_tested;
