@@ -10,6 +10,7 @@
 #include <ompl/util/RandomNumbers.h>
 
 #include "tracked_planner/planning/physics_state_space.h"
+#include "tracked_planner/planning/replay_propagator.h"
 #include "tracked_planner/planning/worker_pool.h"
 #include "tracked_planner/traversability/heuristic.h"
 
@@ -22,16 +23,21 @@ struct SearchStats {
 };
 
 /// @brief The heuristic step of the method: sample k controls with durations, simulate each
-/// from the source (through SpaceInformation::propagateWhileValid, so every candidate is a real
-/// simulated motion), rank the outcomes by h at their ground-contact point, keep the best.
+/// from the source step by step through the physics propagator (checking validity after every
+/// step, as SpaceInformation::propagateWhileValid does, so every candidate is a real simulated
+/// motion), rank the outcomes by h at their ground-contact point, keep the best.
 ///
 /// Controls and durations are drawn on the calling thread, so the choice depends only on the
 /// seed; the k simulations may run on several workers. Unknown h ranks after every finite h;
 /// when no candidate has a finite h the first valid one is kept (plain random exploration).
+/// The winner's motion is handed to the ReplayPropagator, so a planner propagating the chosen
+/// control itself does not simulate it again.
 class CandidateRanker {
  public:
-  /// @brief A ranker drawing `k` candidates per call.
+  /// @brief A ranker drawing `k` candidates per call, simulating them with `physics` and
+  /// recording the winner in `replay` (may be null); both must outlive it.
   CandidateRanker(const ompl::control::SpaceInformation* si, const PhysicsStateSpace* space,
+                  const ompl::control::StatePropagator* physics, ReplayPropagator* replay,
                   std::shared_ptr<const traversability::Heuristic> heuristic, int k,
                   std::shared_ptr<WorkerPool> workers, std::shared_ptr<SearchStats> stats);
   ~CandidateRanker();
@@ -51,17 +57,24 @@ class CandidateRanker {
                 ompl::base::State* dest);
 
  private:
+  /// Simulates candidate i for its duration; its states (the first invalid one included)
+  /// go to motions_[i], their count to simulated_[i]; returns how many stayed valid.
+  unsigned simulate(std::size_t i, const ompl::base::State* source);
+
   const ompl::control::SpaceInformation* si_;
   const PhysicsStateSpace* space_;
+  const ompl::control::StatePropagator* physics_;
+  ReplayPropagator* replay_;
   std::shared_ptr<const traversability::Heuristic> heuristic_;
   std::shared_ptr<WorkerPool> workers_;
   std::shared_ptr<SearchStats> stats_;
   ompl::control::ControlSamplerPtr sampler_;
   ompl::RNG rng_;
   std::vector<ompl::control::Control*> controls_;
-  std::vector<ompl::base::State*> results_;
+  std::vector<std::vector<ompl::base::State*>> motions_;  ///< one state per propagation step
   std::vector<unsigned> durations_;
   std::vector<unsigned> valid_steps_;
+  std::vector<std::size_t> simulated_;
   std::vector<double> scores_;
 };
 

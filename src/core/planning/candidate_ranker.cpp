@@ -6,34 +6,58 @@ namespace tracked_planner::planning {
 
 CandidateRanker::CandidateRanker(const ompl::control::SpaceInformation* si,
                                  const PhysicsStateSpace* space,
+                                 const ompl::control::StatePropagator* physics,
+                                 ReplayPropagator* replay,
                                  std::shared_ptr<const traversability::Heuristic> heuristic, int k,
                                  std::shared_ptr<WorkerPool> workers,
                                  std::shared_ptr<SearchStats> stats)
     : si_(si),
       space_(space),
+      physics_(physics),
+      replay_(replay),
       heuristic_(std::move(heuristic)),
       workers_(std::move(workers)),
       stats_(std::move(stats)),
       sampler_(si->getControlSpace()->allocDefaultControlSampler()),
+      motions_(static_cast<std::size_t>(k)),
       durations_(static_cast<std::size_t>(k)),
       valid_steps_(static_cast<std::size_t>(k)),
+      simulated_(static_cast<std::size_t>(k)),
       scores_(static_cast<std::size_t>(k)) {
-  for (int i = 0; i < k; ++i) {
+  for (auto& motion : motions_) {
     controls_.push_back(si_->allocControl());
-    results_.push_back(si_->allocState());
+    motion.resize(si_->getMaxControlDuration());
+    si_->allocStates(motion);
   }
 }
 
 CandidateRanker::~CandidateRanker() {
+  if (replay_ != nullptr) replay_->forget();  // it borrows our states
   for (auto* c : controls_)
     si_->freeControl(c);
-  for (auto* s : results_)
-    si_->freeState(s);
+  for (auto& motion : motions_)
+    si_->freeStates(motion);
+}
+
+unsigned CandidateRanker::simulate(std::size_t i, const ompl::base::State* source) {
+  const double dt = si_->getPropagationStepSize();
+  std::vector<ompl::base::State*>& motion = motions_[i];
+  const ompl::base::State* from = source;
+  unsigned valid = 0;
+  simulated_[i] = 0;
+  while (valid < durations_[i]) {
+    physics_->propagate(from, controls_[i], dt, motion[valid]);
+    simulated_[i] = valid + 1;
+    if (!si_->isValid(motion[valid])) break;
+    from = motion[valid++];
+  }
+  return valid;
 }
 
 CandidateRanker::Choice CandidateRanker::choose(const ompl::base::State* source,
                                                 ompl::control::Control* control,
                                                 ompl::base::State* dest) {
+  if (replay_ != nullptr) replay_->forget();  // its states are about to be overwritten
   const std::size_t k = controls_.size();
   const unsigned min_steps = si_->getMinControlDuration();
   const unsigned max_steps = si_->getMaxControlDuration();
@@ -43,10 +67,10 @@ CandidateRanker::Choice CandidateRanker::choose(const ompl::base::State* source,
         rng_.uniformInt(static_cast<int>(min_steps), static_cast<int>(max_steps)));
   }
   workers_->parallelFor(k, [&](std::size_t i) {
-    valid_steps_[i] = si_->propagateWhileValid(source, controls_[i],
-                                               static_cast<int>(durations_[i]), results_[i]);
-    scores_[i] = valid_steps_[i] >= min_steps ? heuristic_->h(space_->contactPoint(results_[i]))
-                                              : std::numeric_limits<double>::quiet_NaN();
+    valid_steps_[i] = simulate(i, source);
+    scores_[i] = valid_steps_[i] >= min_steps
+                     ? heuristic_->h(space_->contactPoint(motions_[i][valid_steps_[i] - 1]))
+                     : std::numeric_limits<double>::quiet_NaN();
   });
   ++stats_->expansions;
 
@@ -64,7 +88,8 @@ CandidateRanker::Choice CandidateRanker::choose(const ompl::base::State* source,
   }
   if (best == k) return {};
   si_->copyControl(control, controls_[best]);
-  if (dest != nullptr) si_->copyState(dest, results_[best]);
+  if (dest != nullptr) si_->copyState(dest, motions_[best][valid_steps_[best] - 1]);
+  if (replay_ != nullptr) replay_->record(source, control, motions_[best], simulated_[best]);
   const double h = scores_[best];
   double seen = stats_->best_h.load();
   while (std::isfinite(h) && h < seen && !stats_->best_h.compare_exchange_weak(seen, h)) {

@@ -21,6 +21,7 @@
 #include "tracked_planner/planning/physics_validity_checker.h"
 #include "tracked_planner/planning/plan_validation.h"
 #include "tracked_planner/planning/planner_factory.h"
+#include "tracked_planner/planning/replay_propagator.h"
 
 namespace tracked_planner::planning {
 namespace ob = ompl::base;
@@ -143,7 +144,8 @@ PlanResult TrackedPlanner::planOrThrow(const PlanRequest& request, const PlanCal
   auto si = std::make_shared<oc::SpaceInformation>(space, cspace);
   auto pool = std::make_shared<SimulationPool>(make_sim);
   auto propagator = std::make_shared<PhysicsPropagator>(si.get(), space.get(), pool);
-  si->setStatePropagator(propagator);
+  auto replay = std::make_shared<ReplayPropagator>(si.get(), propagator);
+  si->setStatePropagator(replay);
   ValidityLimits limits;
   limits.max_roll = s.max_roll_deg * M_PI / 180.0;
   limits.max_pitch = s.max_pitch_deg * M_PI / 180.0;
@@ -160,8 +162,9 @@ PlanResult TrackedPlanner::planOrThrow(const PlanRequest& request, const PlanCal
   std::unique_ptr<CandidateRanker> ranker;
   if (s.use_heuristic) {
     auto workers = std::make_shared<WorkerPool>(s.workers);
-    ranker = std::make_unique<CandidateRanker>(si.get(), space.get(), heuristic,
-                                               s.controls_per_step, workers, stats);
+    ranker =
+        std::make_unique<CandidateRanker>(si.get(), space.get(), propagator.get(), replay.get(),
+                                          heuristic, s.controls_per_step, workers, stats);
     cspace->setControlSamplerAllocator([r = ranker.get()](const oc::ControlSpace* cs) {
       return std::make_shared<HeuristicControlSampler>(cs, r);
     });

@@ -3,61 +3,17 @@
 #include <cstring>
 
 #include <ompl/base/ScopedState.h>
-#include <ompl/control/SpaceInformation.h>
 #include <ompl/control/spaces/RealVectorControlSpace.h>
 
-#include "planning_test_utils.h"
-#include "tracked_planner/physics/simulation.h"
+#include "propagation_fixture.h"
 #include "tracked_planner/planning/physics_propagator.h"
 #include "tracked_planner/planning/physics_state_space.h"
-#include "tracked_planner/planning/physics_validity_checker.h"
-#include "tracked_planner/terrain/builtin_worlds.h"
 
 namespace tracked_planner::planning {
 namespace {
 namespace ob = ompl::base;
 namespace oc = ompl::control;
-
-struct Fixture {
-  physics::RobotConfig robot = test::shippedRobot();
-  std::shared_ptr<octomap::OcTree> map = terrain::makeBuiltinWorld("flat", 0.05).tree;
-  std::unique_ptr<physics::Simulation> sim;
-  std::shared_ptr<PhysicsStateSpace> space;
-  oc::SpaceInformationPtr si;
-  std::shared_ptr<PhysicsPropagator> propagator;
-
-  explicit Fixture(physics::ModelType model = physics::ModelType::kSurface) {
-    sim = std::make_unique<physics::Simulation>(map, robot.vehicle, model, robot.world);
-    sim->placeRobot(0.0, 0.0, 0.0, 0.0);
-    space = std::make_shared<PhysicsStateSpace>(
-        sim->snapshotSize(),
-        Eigen::AlignedBox3d(Eigen::Vector3d(-3, -4, -1), Eigen::Vector3d(13, 4, 2)),
-        robot.vehicle.groundOffset());
-    auto cspace = std::make_shared<oc::RealVectorControlSpace>(space, 2);
-    ob::RealVectorBounds b(2);
-    b.setLow(-1.0);
-    b.setHigh(1.0);
-    cspace->setBounds(b);
-    si = std::make_shared<oc::SpaceInformation>(space, cspace);
-    auto pool = std::make_shared<SimulationPool>([this, model] {
-      return std::make_unique<physics::Simulation>(map, robot.vehicle, model, robot.world);
-    });
-    propagator = std::make_shared<PhysicsPropagator>(si.get(), space.get(), pool);
-    si->setStatePropagator(propagator);
-    si->setStateValidityChecker(
-        std::make_shared<PhysicsValidityChecker>(si.get(), space.get(), ValidityLimits()));
-    si->setPropagationStepSize(0.1);
-    si->setMinMaxControlDuration(1, 20);
-    si->setup();
-  }
-
-  ob::ScopedState<> start() const {
-    ob::ScopedState<> s(space);
-    sim->snapshot(PhysicsStateSpace::snapshot(s.get()));
-    space->setFlags(s.get(), 0);
-    return s;
-  }
-};
+using Fixture = test::PropagationFixture;
 
 TEST(PhysicsStateSpace, ChassisPoseMatchesTheSimulation) {
   Fixture f;
