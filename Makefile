@@ -28,7 +28,8 @@ APT_PACKAGES := \
   libnanoflann-dev libboost-graph-dev python3-matplotlib python3-numpy clang-format
 VIEWER_PACKAGES := rviz xvfb imagemagick
 
-.PHONY: all deps deps-viewer ws build target test demo rviz-snapshot format format-check clean bench-heuristic bench-planner bench-physics
+.PHONY: all deps deps-viewer ws build target test demo rviz-snapshot format format-check clean bench-heuristic bench-planner bench-physics \
+        test-sanitize fuzz-build fuzz bench bench-full bench-cli
 
 all: build
 
@@ -98,6 +99,31 @@ bench-planner: build
 	  --markdown $(ROOT)/bench/RESULTS.md --section planner \
 	  --title "Planner: heuristic-guided KPIECE1 against OMPL's own sampler"
 
+# The side-by-side benchmark matrix (issue 7): every run a real plan in its own process, raw
+# JSON in bench/*.json, tables in bench/RESULTS.md (with the command), plots in bench/*.png.
+# `make bench`: a quick matrix (under 10 minutes of runs); `make bench-full`: the whole matrix
+# (hours; seeds, scenarios and the rest can be narrowed through the *_ARGS variables). The
+# thread-scaling pass is separate so it can be run when the machine is otherwise quiet.
+BENCH_QUICK_ARGS ?= --scenarios flat-far,step,stairs --planners kpiece --k none,8 \
+                    --models surface --workers 1,2 --seeds 2 --time-limit 20 --map-repeats 1
+BENCH_FULL_ARGS ?= --scenarios all --planners kpiece,rrt,sst --k none,1,2,4,8,16 \
+                   --models surface,chain --seeds 10 --time-limit 60 --map-repeats 3
+BENCH_THREADS_ARGS ?= --scenarios all --planners kpiece --k 4,8,16 --models surface \
+                      --workers 1,2 --seeds 10 --time-limit 60 --map-repeats 0 --no-chain-check
+BENCH_REPORT := /usr/bin/python3 $(ROOT)/scripts/bench_report.py
+bench-cli: deps ws
+	cd $(WS) && catkin_make $(CMAKE_ARGS) -j$(JOBS) tracked_planner_cli
+bench: bench-cli
+	$(CLI) bench $(BENCH_QUICK_ARGS) --out $(ROOT)/bench/quick_results.json
+	$(BENCH_REPORT) $(ROOT)/bench/quick_results.json --markdown $(ROOT)/bench/RESULTS.md \
+	  --section quick --title "Benchmark matrix, quick (make bench)" --plots $(ROOT)/bench/quick
+bench-full: bench-cli
+	$(CLI) bench $(BENCH_FULL_ARGS) --out $(ROOT)/bench/full_results.json
+	$(CLI) bench $(BENCH_THREADS_ARGS) --out $(ROOT)/bench/full_threads.json
+	$(BENCH_REPORT) $(ROOT)/bench/full_results.json $(ROOT)/bench/full_threads.json \
+	  --markdown $(ROOT)/bench/RESULTS.md --section full \
+	  --title "Benchmark matrix (make bench-full)" --plots $(ROOT)/bench
+
 # Terrain heuristic benchmark, pinned to one core (figures in bench/RESULTS.md).
 bench-heuristic: deps ws
 	cd $(WS) && catkin_make $(CMAKE_ARGS) -j$(JOBS) bench_heuristic
@@ -108,12 +134,43 @@ bench-physics: deps ws
 	cd $(WS) && catkin_make $(CMAKE_ARGS) -j$(JOBS) bench_physics
 	taskset -c 0 $(WS)/devel/lib/tracked_planner/bench_physics $(BENCH_ARGS)
 
+# ---------------------------------------------------------------------------------------------
+# Sanitizers and fuzzing (docs/fuzzing.md). Neither is part of `make test`: both take long.
+# ASan + UBSan (no recovery: UB fails the test) build in its own workspace, then every gtest
+# binary runs once; findings and third-party suppressions are in docs/architecture.md.
+SANITIZE_WS ?= $(ROOT)/.ws_sanitize
+SANITIZE_TESTS ?= test_terrain test_traversability test_physics test_planning test_cli \
+                  test_ros_messages
+test-sanitize: deps
+	$(MAKE) --no-print-directory ws WS=$(SANITIZE_WS)
+	cd $(SANITIZE_WS) && catkin_make $(CMAKE_ARGS) -DTRACKED_PLANNER_SANITIZE=ON -j$(JOBS) \
+	  $(SANITIZE_TESTS)
+	bash $(ROOT)/scripts/sanitize_tests.sh $(SANITIZE_WS)/devel/lib/tracked_planner \
+	  $(SANITIZE_WS)/sanitize_logs $(SANITIZE_TESTS)
+
+# libFuzzer targets (fuzz/*_fuzz.cpp) built by clang with ASan + UBSan outside catkin, each run
+# for FUZZ_SECONDS on its seed corpus (fuzz/corpus/NAME); `make fuzz FUZZ_TARGETS=pcd_fuzz`.
+FUZZ_WS ?= $(ROOT)/.ws_fuzz
+FUZZ_SECONDS ?= 60
+FUZZ_TARGETS ?= octomap_message_fuzz octree_bt_fuzz octree_ot_fuzz pcd_fuzz ply_fuzz stl_fuzz \
+                world_spec_fuzz
+FUZZ_PACKAGES := clang-14 libclang-rt-14-dev cmake
+fuzz-build: deps
+	$(call apt_install,$(FUZZ_PACKAGES))
+	@mkdir -p $(FUZZ_WS)
+	cmake -S $(ROOT)/fuzz -B $(FUZZ_WS)/build -DCMAKE_C_COMPILER=clang-14 \
+	  -DCMAKE_CXX_COMPILER=clang++-14 > $(FUZZ_WS)/cmake.log
+	cmake --build $(FUZZ_WS)/build -j$(JOBS) -- $(FUZZ_TARGETS)
+
+fuzz: fuzz-build
+	bash $(ROOT)/scripts/fuzz.sh $(FUZZ_WS) $(FUZZ_SECONDS) $(FUZZ_TARGETS)
+
 format:
-	find $(ROOT)/include $(ROOT)/src $(ROOT)/test $(ROOT)/bench \( -name '*.cpp' -o -name '*.h' \) \
+	find $(ROOT)/include $(ROOT)/src $(ROOT)/test $(ROOT)/bench $(ROOT)/fuzz \( -name '*.cpp' -o -name '*.h' \) \
 	  -print0 | xargs -0 -r clang-format -i
 
 format-check:
-	find $(ROOT)/include $(ROOT)/src $(ROOT)/test $(ROOT)/bench \( -name '*.cpp' -o -name '*.h' \) \
+	find $(ROOT)/include $(ROOT)/src $(ROOT)/test $(ROOT)/bench $(ROOT)/fuzz \( -name '*.cpp' -o -name '*.h' \) \
 	  -print0 | xargs -0 -r clang-format --dry-run -Werror
 
 clean:
