@@ -119,11 +119,19 @@ ChainTrackModel::ChainTrackModel(OdeWorld& world, OctreeTerrain& terrain,
               : nullptr;
       chain_[side].push_back(e);
       elements_[side].push_back(e.body);
-      planar_.push_back(std::make_unique<PlanarJoint>(
-          world_.world(), e.body, frame_[side], Eigen::Vector3d(0.0, -1.0, 0.0),
-          Eigen::Vector3d(0.0, y, 0.0), Eigen::Vector3d(0.0, 1.0, 0.0)));
     }
-    for (int i = 0; i < n; ++i) {
+  }
+  // Joints of the two tracks are created interleaved link by link, like the per-step rows in
+  // prepareStep(): QuickStep sweeps joints in list order, and all of one track first biases
+  // the solution towards it (a straight run then curves).
+  const int n = t.element_count;
+  planar_.resize(2 * n);
+  for (int i = 0; i < n; ++i) {
+    for (int side = 0; side < 2; ++side) {
+      const double y = sideSign(side) * p.track_y;
+      planar_[side * n + i] = std::make_unique<PlanarJoint>(
+          world_.world(), chain_[side][i].body, frame_[side], Eigen::Vector3d(0.0, -1.0, 0.0),
+          Eigen::Vector3d(0.0, y, 0.0), Eigen::Vector3d(0.0, 1.0, 0.0));
       const Eigen::Vector2d& h = hinges[(i + 1) % n];
       dJointID hinge = dJointCreateHinge(world_.world(), nullptr);
       dJointAttach(hinge, chain_[side][i].body, chain_[side][(i + 1) % n].body);
