@@ -76,6 +76,9 @@ class OctreeTerrain {
   std::unordered_map<std::uint64_t, Eigen::Vector3d>
       normal_cache_;  // exact: results must not depend on it
   std::vector<dContactGeom> buffer_;
+  std::vector<dContactGeom> kept_;  // contact reduction scratch (no allocation per call)
+  std::vector<char> taken_;
+  std::vector<double> gap_;
 };
 
 }  // namespace tracked_planner::physics

@@ -13,8 +13,11 @@ struct ContactMaterial {
 
 /// @brief ODE world parameters: fixed step, solver and contact materials.
 struct WorldSettings {
-  double step = 0.01;               ///< Fixed integration step (s).
-  int iterations = 40;              ///< QuickStep iterations per step.
+  double step = 0.01;   ///< Fixed integration step (s).
+  int iterations = 40;  ///< QuickStep iterations per step (chain model).
+  /// QuickStep iterations per step for the surface model: its ~60 rows on 3 bodies converge in
+  /// far fewer sweeps than the chain's ~1 100 (see bench/RESULTS.md).
+  int surface_iterations = 20;
   double erp = 0.2;                 ///< Global error reduction (joints, planar joint correction).
   double cfm = 1e-6;                ///< Global constraint force mixing.
   double gravity = -9.81;           ///< Gravity along world z (m/s^2).

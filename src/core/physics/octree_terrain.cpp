@@ -237,10 +237,13 @@ int OctreeTerrain::collide(dGeomID other, int max_contacts, dContactGeom* contac
     // polygon stays as wide as the full set (keeping only the deepest would favour whichever
     // voxels the iterator visits first and make left and right tracks differ).
     const int keep = std::min(max_contacts_, max_contacts);
-    std::vector<char> taken(buffer_.size(), 0);
-    std::vector<double> gap(buffer_.size(), std::numeric_limits<double>::infinity());
-    std::vector<dContactGeom> kept;
-    kept.reserve(keep);
+    // Scratch kept across calls: this runs for most robot geoms every step.
+    std::vector<char>& taken = taken_;
+    std::vector<double>& gap = gap_;
+    std::vector<dContactGeom>& kept = kept_;
+    taken.assign(buffer_.size(), 0);
+    gap.assign(buffer_.size(), std::numeric_limits<double>::infinity());
+    kept.clear();
     int next = 0;
     for (int i = 1; i < count; ++i) {
       if (buffer_[i].depth > buffer_[next].depth) next = i;

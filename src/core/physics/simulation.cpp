@@ -35,6 +35,7 @@ Simulation::Simulation(std::shared_ptr<const octomap::OcTree> map, const Vehicle
     vehicle_model_ = std::make_unique<ChainTrackModel>(*world_, *terrain_, vehicle_);
   } else {
     vehicle_model_ = std::make_unique<SurfaceTrackModel>(*world_, *terrain_, vehicle_);
+    dWorldSetQuickStepNumIterations(world_->world(), settings_.surface_iterations);
   }
 }
 

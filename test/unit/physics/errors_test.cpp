@@ -83,6 +83,7 @@ TEST(RobotConfig, ShippedFilesLoadAndMatchTheDefaults) {
   EXPECT_EQ(cfg.vehicle.track.element_count, d.track.element_count);
   EXPECT_DOUBLE_EQ(cfg.vehicle.track.element_mass, d.track.element_mass);
   EXPECT_EQ(cfg.world.iterations, WorldSettings().iterations);
+  EXPECT_EQ(cfg.world.surface_iterations, WorldSettings().surface_iterations);
   EXPECT_DOUBLE_EQ(cfg.world.track_terrain.mu2, WorldSettings().track_terrain.mu2);
   const double length = d.wheels.back().x - d.wheels.front().x + 2.0 * (d.pitchRadius() + 0.0275);
   EXPECT_GT(length, 0.5);
