@@ -49,6 +49,21 @@ struct BenchArgs {
   bool chain_check = true;
 };
 
+/// The configuration files, read once when the benchmark starts: every run of the matrix uses
+/// the same settings even if the files change while it runs (the working tree is shared).
+struct BenchConfig {
+  physics::RobotConfig robot;
+  planning::PlannerSettings planner;
+  traversability::TraversabilitySettings traversability;
+};
+
+std::string fileText(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
 std::vector<std::string> split(const std::string& text) {
   std::vector<std::string> items;
   std::stringstream in(text);
@@ -123,12 +138,12 @@ double pathLength(const std::vector<Eigen::Isometry3d>& trajectory) {
 // The child's work for one run: plan, report, then (surface plans) re-simulate the same
 // controls with both models. The chain check is sent separately so that a crash in it keeps
 // the plan's figures.
-void planInChild(const BenchArgs& a, const planning::LoadedScenario& sc, const Cell& c,
-                 std::uint32_t seed, ChildChannel& channel) {
+void planInChild(const BenchArgs& a, const BenchConfig& config, const planning::LoadedScenario& sc,
+                 const Cell& c, std::uint32_t seed, ChildChannel& channel) {
   planning::PlanRequest request;
   request.start = sc.scenario.start;
   request.goal = sc.scenario.goal;
-  request.settings = planning::loadPlannerSettings(a.planner_config);
+  request.settings = config.planner;
   request.settings.planner = c.planner;
   request.settings.use_heuristic = c.k > 0;
   request.settings.controls_per_step = std::max(c.k, 1);
@@ -137,9 +152,8 @@ void planInChild(const BenchArgs& a, const planning::LoadedScenario& sc, const C
   request.settings.time_limit = a.time_limit;
   request.settings.seed = seed;
   request.settings.goal_radius = sc.scenario.goal_radius;
-  const physics::RobotConfig robot = physics::loadRobotConfig(a.robot_config);
-  planning::TrackedPlanner planner(
-      sc.map, robot, traversability::loadTraversabilitySettings(a.traversability_config));
+  const physics::RobotConfig& robot = config.robot;
+  planning::TrackedPlanner planner(sc.map, robot, config.traversability);
   // The per-map graph is built once per map, not per plan: timed apart from planning.
   const auto tg = Clock::now();
   planner.graph();
@@ -211,12 +225,11 @@ nlohmann::json runRecord(const ChildOutcome& o, bool chain_expected) {
 
 // The per-map pipeline (the heuristic issue's stages) on the scenario's map and goal, in a
 // child of its own so its peak memory is its own too.
-nlohmann::json mapPipelineRecord(const BenchArgs& a, const planning::LoadedScenario& sc) {
+nlohmann::json mapPipelineRecord(const BenchConfig& config, const planning::LoadedScenario& sc) {
   const ChildOutcome o = runInChild(
       [&](ChildChannel& channel) {
-        const auto settings = traversability::loadTraversabilitySettings(a.traversability_config);
         const auto t0 = Clock::now();
-        auto graph = traversability::TraversabilityGraph::build(*sc.map, settings);
+        auto graph = traversability::TraversabilityGraph::build(*sc.map, config.traversability);
         const traversability::Heuristic h(graph, sc.scenario.goal, sc.scenario.goal_radius);
         const double wall = secondsSince(t0);
         const auto& t = h.timings();
@@ -287,6 +300,9 @@ void runBench(const BenchArgs& a, const std::string& command) {
   if (!(a.time_limit > 0.0)) throw Error(Status::kInvalidInput, "--time-limit must be positive");
   if (a.map_repeats < 0) throw Error(Status::kInvalidInput, "--map-repeats must be >= 0");
   const std::vector<Cell> cells = matrixCells(a);
+  const BenchConfig config{physics::loadRobotConfig(a.robot_config),
+                           planning::loadPlannerSettings(a.planner_config),
+                           traversability::loadTraversabilitySettings(a.traversability_config)};
   std::vector<std::string> names =
       a.scenarios == "all" ? allBenchScenarios(a.real_scan) : split(a.scenarios);
   std::vector<std::string> known = planning::scenarioNames();
@@ -307,6 +323,10 @@ void runBench(const BenchArgs& a, const std::string& command) {
       {"load_start", load1()},
       {"time_limit_s", a.time_limit},
       {"chain_check", a.chain_check},
+      {"configs",
+       {{a.robot_config, fileText(a.robot_config)},
+        {a.planner_config, fileText(a.planner_config)},
+        {a.traversability_config, fileText(a.traversability_config)}}},
       {"scenarios", nlohmann::json::array()},
       {"skipped", nlohmann::json::array()},
       {"maps", nlohmann::json::array()},
@@ -327,7 +347,7 @@ void runBench(const BenchArgs& a, const std::string& command) {
                                    {"goal", {s.goal[0], s.goal[1], s.goal[2]}},
                                    {"goal_radius", s.goal_radius}});
     for (int rep = 0; rep < a.map_repeats; ++rep) {
-      nlohmann::json m = mapPipelineRecord(a, sc);
+      nlohmann::json m = mapPipelineRecord(config, sc);
       m["scenario"] = name;
       m["repeat"] = rep;
       std::fprintf(stderr, "%-18s map pipeline: %.3f s\n", name.c_str(),
@@ -339,7 +359,9 @@ void runBench(const BenchArgs& a, const std::string& command) {
         const int seed = a.first_seed + i;
         const double load = load1();
         const ChildOutcome o = runInChild(
-            [&](ChildChannel& ch) { planInChild(a, sc, c, static_cast<std::uint32_t>(seed), ch); },
+            [&](ChildChannel& ch) {
+              planInChild(a, config, sc, c, static_cast<std::uint32_t>(seed), ch);
+            },
             deadline);
         nlohmann::json r = runRecord(o, a.chain_check && c.model == "surface");
         r["scenario"] = name;
