@@ -104,7 +104,7 @@ bench-planner: build
 # (hours; seeds, scenarios and the rest can be narrowed through the *_ARGS variables). The
 # thread-scaling pass is separate so it can be run when the machine is otherwise quiet.
 BENCH_QUICK_ARGS ?= --scenarios flat-far,step,stairs --planners kpiece --k none,8 \
-                    --models surface --workers 1,2 --seeds 2 --time-limit 20 --map-repeats 1
+                    --models surface --workers 1,2 --seeds 2 --time-limit 15 --map-repeats 1
 BENCH_FULL_ARGS ?= --scenarios all --planners kpiece,rrt,sst --k none,1,2,4,8,16 \
                    --models surface,chain --seeds 10 --time-limit 60 --map-repeats 3
 BENCH_THREADS_ARGS ?= --scenarios all --planners kpiece --k 4,8,16 --models surface \
