@@ -41,8 +41,9 @@ std::string stepSpec(double h) {
 const double kGround = VehicleParams().groundOffset();
 
 // Known failure (issue 3 stays open): on a 0.234 m step the default robot rears up and flips
-// backwards (traction at the edge acts below the centre of mass). Disabled so CI can land the
-// rest; run with --gtest_also_run_disabled_tests.
+// backwards. Its CoM can pass over an edge only up to about 0.06 m with the rear on the floor
+// (docs/architecture.md, "Acceptance status"): a robot design change, not a parameter.
+// Disabled so CI can land the rest; run with --gtest_also_run_disabled_tests.
 TEST(Climbing, DISABLED_StepOfSixtyPercentTrackHeight) {
   const double h = 0.6 * VehicleParams().trackHeight();
   const Outcome o = driveAt(stepSpec(h), 0.3, 15.0);

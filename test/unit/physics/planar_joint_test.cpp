@@ -183,9 +183,10 @@ TEST(PlanarJoint, OdeSolvesTheRowsInTheStep) {
   }
 }
 
-// Known failure (issue 3 stays open): the worst element drifts 2.3 mm from its plane in 60 s
-// of circles (1.6 mm with 60 iterations) against the 1 mm acceptance limit. Disabled so CI can
-// land the rest; run with --gtest_also_run_disabled_tests.
+// Known failure (issue 3 stays open): the worst element, always the one under the road wheel,
+// drifts 2.1 mm from its plane in 60 s of circles (1.4 mm with 60 iterations, 1.0 mm at a 5 ms
+// step) against the 1 mm acceptance limit; see docs/architecture.md, "Acceptance status".
+// Disabled so CI can land the rest; run with --gtest_also_run_disabled_tests.
 TEST(PlanarJoint, DISABLED_ElementsStayOnTheirPlaneDrivingCircles) {
   Simulation sim(test::world("flat"), VehicleParams(), ModelType::kChain);
   sim.placeRobot(0.0, 0.0, 0.0, 0.0);

@@ -8,9 +8,10 @@ namespace tracked_planner::physics {
 namespace {
 
 // Ten simulated minutes of seeded random track commands on rubble.
-// Known failure (issue 3 stays open): at t = 2.7 s a pivot turn at about 0.85 m/s pushes links
-// 2 cm off their plane and into the ground. Disabled so CI can land the rest; run with
-// --gtest_also_run_disabled_tests.
+// Known failure (issue 3 stays open): at t = 2.7 s, reversing hard out of a pivot turn, the
+// robot tips onto its front incline (CoM 5 cm behind the road wheel, 0.18 m high) and the links
+// under the idler leave their plane by 12 mm; see docs/architecture.md, "Acceptance status".
+// Disabled so CI can land the rest; run with --gtest_also_run_disabled_tests.
 TEST(Stability, DISABLED_TenMinutesOfRandomControlsOnRubble) {
   const unsigned seed = 4242;
   std::mt19937 rng(seed);
