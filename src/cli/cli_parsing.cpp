@@ -52,6 +52,8 @@ std::string configPath(const std::string& file) {
 }
 
 std::string scriptPath(const std::string& file) {
+  if (const char* dir = std::getenv("TRACKED_PLANNER_SCRIPTS_DIR"))
+    return std::string(dir) + "/" + file;
   return std::string(TP_SOURCE_DIR) + "/scripts/" + file;
 }
 

@@ -21,7 +21,8 @@ nlohmann::json toJson(const terrain::MapSummary& summary);
 /// @brief Path of a file in the package's config/ folder.
 std::string configPath(const std::string& file);
 
-/// @brief Path of a helper script in the package's scripts/ folder.
+/// @brief Path of a helper script: in $TRACKED_PLANNER_SCRIPTS_DIR if set, else in the
+/// package's scripts/ folder.
 std::string scriptPath(const std::string& file);
 
 /// @brief Runs a Python helper script from scripts/ with Debian's python3 and `args` (already

@@ -63,29 +63,6 @@ std::string describeH(double h) {
   return os.str();
 }
 
-std::string quote(const std::string& text) {
-  std::string q = "'";
-  for (char c : text)
-    q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return q + "'";
-}
-
-// scripts/plot_heuristic.py of this package: $TRACKED_PLANNER_SCRIPTS_DIR, else the source
-// tree this file was compiled from.
-std::string plotScript() {
-  if (const char* dir = std::getenv("TRACKED_PLANNER_SCRIPTS_DIR")) {
-    return std::string(dir) + "/plot_heuristic.py";
-  }
-#ifdef TP_SOURCE_DIR
-  return std::string(TP_SOURCE_DIR) + "/scripts/plot_heuristic.py";
-#else
-  const std::string here = __FILE__;
-  const auto pos = here.rfind("/src/cli/");
-  return (pos == std::string::npos ? std::string(".") : here.substr(0, pos)) +
-         "/scripts/plot_heuristic.py";
-#endif
-}
-
 void writePng(const Heuristic& h, const HeuristicArgs& args, const Eigen::Vector3d* start) {
   const auto& g = h.graph();
   char tmpl[] = "/tmp/tp_heuristic_XXXXXX";
@@ -120,19 +97,19 @@ void writePng(const Heuristic& h, const HeuristicArgs& args, const Eigen::Vector
     os << p.x() << "," << p.y() << "," << p.z();
     return os.str();
   };
-  const std::string script = plotScript();
-  std::string cmd = "/usr/bin/python3 " + quote(script) + " --data " + quote(data) + " --out " +
-                    quote(args.png) + " --resolution " + std::to_string(g.columns().resolution()) +
-                    " --goal=" + quote(csv(h.goal())) + " --title " + quote(args.map);
-  if (start != nullptr) cmd += " --start=" + quote(csv(*start));
-  if (multilevel) cmd += " --multilevel";
-  cmd += " 1>&2";  // stdout carries the JSON
-  const int rc = std::system(cmd.c_str());
-  std::remove(data.c_str());
-  if (rc != 0) {
-    throw Error(Status::kError,
-                "PNG plotter " + script + " failed (exit status " + std::to_string(rc) + ")");
+  std::string args_line = "--data " + shellQuote(data) + " --out " + shellQuote(args.png) +
+                          " --resolution " + std::to_string(g.columns().resolution()) +
+                          " --goal=" + shellQuote(csv(h.goal())) + " --title " +
+                          shellQuote(args.map);
+  if (start != nullptr) args_line += " --start=" + shellQuote(csv(*start));
+  if (multilevel) args_line += " --multilevel";
+  try {
+    runScript("plot_heuristic.py", args_line);
+  } catch (...) {
+    std::remove(data.c_str());
+    throw;
   }
+  std::remove(data.c_str());
 }
 
 // One row per vertex with every attribute, for offline analysis.
