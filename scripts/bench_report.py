@@ -95,7 +95,7 @@ def summarise(runs):
             "chain_checked": len(chain), "chain_ok": sum(1 for c in chain if c),
             "chain_died": len(chain_died),
             "chain_valid": sum(chain) / len(chain) if chain else math.nan,
-            "chain_goal_distance": median(chain_dist),
+            "chain_goal_distance": median(chain_dist), "chain_dists": chain_dist,
             "rss": max(r.get("peak_rss_mb", 0.0) for r in rs),
             "rtf": median(rtf), "prop_rate": median(rate),
             "floor_ratio": median(floor_ratio),
@@ -381,12 +381,13 @@ def targets(all_rows):
     out.append(("2 workers >= 1.7x faster than 1 for k >= 4",
                 "; ".join(parts) if parts else "not measured", met))
     # 4. Models.
-    ratios, chain_ok, chain_n, died = [], 0, 0, 0
+    ratios, chain_ok, chain_n, died, dists = [], 0, 0, 0, []
     for src2, r in all_rows:
         if r["model"] == "surface":
             if not math.isnan(r["replay_rtf_chain"]) and r["replay_rtf_chain"] > 0:
                 ratios.append(r["replay_rtf_surface"] / r["replay_rtf_chain"])
             chain_ok += r["chain_ok"]
+            dists += r["chain_dists"]
             chain_n += r["chain_checked"]
             died += r["chain_died"]
     plan_ratios = []
@@ -411,7 +412,11 @@ def targets(all_rows):
                 (median(ratios or plan_ratios) >= 30) if both else None))
     out.append(("surface plans valid in the chain model >= 90 %",
                 ("%d/%d = %.0f %%" % (chain_ok, chain_n, 100.0 * chain_ok / chain_n) if chain_n
-                 else "no chain checks") + (" (%d checks crashed, not counted)" % died if died else ""),
+                 else "no chain checks") + (" (%d checks crashed, not counted)" % died if died else "")
+                + ("; the chain replay ended within 5 m of the goal in %d, more than 10 m away "
+                   "(the chain model blew up) in %d" % (sum(1 for d in dists if d <= 5),
+                                                         sum(1 for d in dists if d > 10))
+                   if dists else ""),
                 (chain_ok / chain_n >= 0.9) if chain_n else None))
     return out
 
