@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "tracked_planner/common/status.h"
+#include "tracked_planner/terrain/map_limits.h"
 #include "tracked_planner/terrain/path_utils.h"
 
 namespace tracked_planner::terrain {
@@ -93,7 +94,7 @@ FileHeader readHeader(std::istream& in, const std::string& magic, const std::str
 
 }  // namespace
 
-std::shared_ptr<octomap::OcTree> readOctreeFile(const std::string& path) {
+std::shared_ptr<octomap::OcTree> readOctreeFile(const std::string& path, const MapLimits& limits) {
   const std::string ext = lowerExtension(path);
   if (ext != ".bt" && ext != ".ot") fail(path + ": not an octree file (.bt or .ot)");
   std::ifstream file(path, std::ios::binary);
@@ -104,7 +105,27 @@ std::shared_ptr<octomap::OcTree> readOctreeFile(const std::string& path) {
   if (header.id != "OcTree") {
     fail(path + ": octree class '" + header.id + "' is not supported (only OcTree)");
   }
-  auto tree = readNodes(file, binary, header.resolution, path);
+  // The header's claim and the stream's real node count are checked against the limits
+  // before OctoMap allocates (its recursive reader would also overflow the stack on a stream
+  // nesting deeper than the tree).
+  if (header.has_size && header.size > limits.max_nodes) {
+    fail(path + ": the header claims " + std::to_string(header.size) +
+         " nodes, more than max_map_nodes (" + std::to_string(limits.max_nodes) + ")");
+  }
+  const std::streampos data_start = file.tellg();
+  file.seekg(0, std::ios::end);
+  const std::streamoff data_size = file.tellg() - data_start;
+  file.seekg(data_start);
+  if (data_size < 0 || static_cast<std::size_t>(data_size) > limits.max_bytes) {
+    fail(path + ": octree data of " + std::to_string(data_size) + " bytes exceeds max_map_bytes (" +
+         std::to_string(limits.max_bytes) + ")");
+  }
+  std::string bytes(static_cast<std::size_t>(data_size), '\0');
+  file.read(bytes.data(), data_size);
+  if (!file) fail(path + ": cannot read the octree data");
+  checkOctreeStream(bytes.data(), bytes.size(), binary, header.resolution, limits, path);
+  std::istringstream in(std::move(bytes), std::ios::binary);
+  auto tree = readNodes(in, binary, header.resolution, path);
   if (header.has_size && tree->size() != header.size) {
     fail(path + ": octree has " + std::to_string(tree->size()) + " nodes but the header claims " +
          std::to_string(header.size) + " (truncated?)");
@@ -114,12 +135,14 @@ std::shared_ptr<octomap::OcTree> readOctreeFile(const std::string& path) {
 
 std::shared_ptr<octomap::OcTree> octreeFromMessageData(bool binary, const std::string& id,
                                                        double resolution,
-                                                       const std::vector<int8_t>& data) {
+                                                       const std::vector<int8_t>& data,
+                                                       const MapLimits& limits) {
   const std::string where = "octomap message";
   if (id != "OcTree") fail(where + ": octree class '" + id + "' is not supported (only OcTree)");
   checkResolution(resolution, where);
-  if (data.empty()) fail(where + ": data is empty");
-  if (data.size() > kMaxOctreeBytes) fail(where + ": data exceeds the size limit");
+  // Empty, oversized, truncated or too deep data and too many nodes: refused before allocating.
+  checkOctreeStream(reinterpret_cast<const char*>(data.data()), data.size(), binary, resolution,
+                    limits, where);
   std::istringstream in(std::string(reinterpret_cast<const char*>(data.data()), data.size()),
                         std::ios::binary);
   return readNodes(in, binary, resolution, where);
