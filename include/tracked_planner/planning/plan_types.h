@@ -50,7 +50,8 @@ struct PlanProgress {
 struct PlanCallbacks {
   /// Set to true (from any thread) to stop planning; the best partial result is returned.
   const std::atomic<bool>* cancel = nullptr;
-  /// Called on the planning thread about once a second.
+  /// Called on the planning thread when the search starts (elapsed 0), then about once a
+  /// second (between planner iterations).
   std::function<void(const PlanProgress&)> progress;
   /// Fill PlanResult::motions with the search tree (debug data for rviz and plan.png).
   bool record_motions = true;

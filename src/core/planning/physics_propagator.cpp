@@ -1,5 +1,6 @@
 #include "tracked_planner/planning/physics_propagator.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include <ompl/control/spaces/RealVectorControlSpace.h>
@@ -27,12 +28,34 @@ void PhysicsPropagator::propagate(const ompl::base::State* state,
                                   ompl::base::State* result) const {
   physics::Simulation& sim = pool_->forThisThread();
   const double* u = control->as<ompl::control::RealVectorControlSpace::ControlType>()->values;
-  sim.restore(PhysicsStateSpace::snapshot(state));
+  const double* in = PhysicsStateSpace::snapshot(state);
+  // A broken state is never simulated: ODE asserts (aborts the process) when it normalises a
+  // non-finite quaternion, and an exploding one only gets worse. The result is the state,
+  // flagged, so the validity checker rejects it.
+  const bool finite_in =
+      std::all_of(in, in + space_->snapshotSize(), [](double v) { return std::isfinite(v); });
+  unsigned broken = finite_in ? 0u : static_cast<unsigned>(kFlagNonFinite);
+  if (finite_in) {
+    sim.restore(in);
+    broken = flagsOf(sim, limits_) & (kFlagNonFinite | kFlagExploding);
+  }
+  if (broken != 0) {
+    si_->copyState(result, state);
+    space_->setFlags(result, broken);
+    ++propagations_;
+    return;
+  }
   sim.setTrackSpeeds(u[0], u[1]);
   const long steps = std::lround(duration / sim.stepTime());
   unsigned flags = 0;
-  for (long i = 0; i < steps; ++i) {
+  long done = 0;
+  while (done < steps) {
+    if (stop_ != nullptr && stop_->check()) {
+      flags |= kFlagStopped;
+      break;
+    }
     sim.step();
+    ++done;
     const unsigned f = flagsOf(sim, limits_);
     flags |= f & kFlagChassisContact;
     if (f & (kFlagNonFinite | kFlagExploding)) {
@@ -43,7 +66,7 @@ void PhysicsPropagator::propagate(const ompl::base::State* state,
   sim.snapshot(PhysicsStateSpace::snapshot(result));
   space_->setFlags(result, flags);
   ++propagations_;
-  physics_steps_ += static_cast<std::size_t>(std::max(steps, 0L));
+  physics_steps_ += static_cast<std::size_t>(done);
 }
 
 }  // namespace tracked_planner::planning

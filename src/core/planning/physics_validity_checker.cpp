@@ -15,6 +15,7 @@ bool PhysicsValidityChecker::isValid(const ompl::base::State* state) const {
 
 std::string PhysicsValidityChecker::whyInvalid(const ompl::base::State* state) const {
   const unsigned flags = space_->flags(state);
+  if (flags & kFlagStopped) return "planning stopped during the motion to this state";
   if (flags & kFlagNonFinite) return "the simulation produced a non-finite state";
   if (flags & kFlagExploding) return "the simulation exploded (velocity above the physical bound)";
   if (limits_.reject_chassis_contact && (flags & kFlagChassisContact)) {

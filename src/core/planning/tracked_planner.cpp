@@ -22,6 +22,7 @@
 #include "tracked_planner/planning/plan_validation.h"
 #include "tracked_planner/planning/planner_factory.h"
 #include "tracked_planner/planning/replay_propagator.h"
+#include "tracked_planner/planning/search_stop.h"
 
 namespace tracked_planner::planning {
 namespace ob = ompl::base;
@@ -118,6 +119,10 @@ PlanResult TrackedPlanner::planOrThrow(const PlanRequest& request, const PlanCal
   auto heuristic =
       std::make_shared<const traversability::Heuristic>(graph(), request.goal, s.goal_radius);
   result.goal = heuristic->goal();
+  // The graph of a large map takes seconds on its first plan: a cancel meanwhile counts.
+  if (callbacks.cancel != nullptr && callbacks.cancel->load()) {
+    throw Error(Status::kTimeout, "cancelled before the search started");
+  }
 
   auto make_sim = [this, model = s.model] {
     return std::make_unique<physics::Simulation>(map_, robot_.vehicle, model, robot_.world);
@@ -194,14 +199,21 @@ PlanResult TrackedPlanner::planOrThrow(const PlanRequest& request, const PlanCal
   planner->setup();
 
   // --- Search ---
-  const auto t0 = Clock::now();
-  auto last_report = t0;
-  bool cancelled = false;
-  bool capped = false;
   const std::size_t max_expansions =
       s.max_tree_states / (s.planner == "rrt" || s.planner == "sst"
                                ? 1
                                : static_cast<std::size_t>(s.max_control_steps));
+  // Thread-safe (candidate workers evaluate it inside their propagations).
+  auto capped = [&] {
+    const std::size_t expansions = s.use_heuristic
+                                       ? stats->expansions.load()
+                                       : propagator->propagations() / s.max_control_steps;
+    return expansions >= max_expansions;
+  };
+  const SearchStop stop(callbacks.cancel, s.time_limit, capped);
+  propagator->setStop(&stop);
+  const auto t0 = stop.start();
+  auto last_report = t0;
   const ob::PlannerTerminationCondition ptc([&] {
     const auto now = Clock::now();
     if (callbacks.progress && now - last_report >= std::chrono::seconds(1)) {
@@ -209,14 +221,13 @@ PlanResult TrackedPlanner::planOrThrow(const PlanRequest& request, const PlanCal
       callbacks.progress({secondsSince(t0), stats->expansions.load(), propagator->propagations(),
                           stats->best_h.load()});
     }
-    if (callbacks.cancel != nullptr && callbacks.cancel->load()) cancelled = true;
-    const std::size_t expansions = s.use_heuristic
-                                       ? stats->expansions.load()
-                                       : propagator->propagations() / s.max_control_steps;
-    if (expansions >= max_expansions) capped = true;
-    return cancelled || capped || secondsSince(t0) >= s.time_limit;
+    return stop.check();
   });
+  // A first report at the start of the search (feedback at once, and a time origin for
+  // callers measuring the time limit).
+  if (callbacks.progress) callbacks.progress({0.0, 0, 0, stats->best_h.load()});
   const ob::PlannerStatus status = planner->solve(ptc);
+  propagator->setStop(nullptr);  // `stop` dies with this frame; the validation below simulates
   result.planning_time_s = secondsSince(t0);
   result.propagations = propagator->propagations();
   result.expansions = stats->expansions.load();
@@ -264,9 +275,7 @@ PlanResult TrackedPlanner::planOrThrow(const PlanRequest& request, const PlanCal
     result.validation_goal_distance_m = v.goal_distance_m;
     result.trajectory = v.trajectory;
   }
-  const std::string why_stopped = cancelled ? "cancelled"
-                                  : capped  ? "the tree reached max_tree_states"
-                                            : "time limit reached";
+  const std::string why_stopped = describe(stop.reason());
   if (exact) {
     result.status = Status::kExactSolution;
     result.message = "exact solution";
