@@ -176,15 +176,20 @@ namespace {
 // nearest quaternion, within four ulps per component, that normalisation leaves unchanged:
 // the live state is then exactly what restore() rebuilds from a snapshot, so motions planned
 // with a restore every propagation step and a continuous re-simulation agree bitwise.
-bool setIfFixed(dBodyID body, const dQuaternion q) {
-  dBodySetQuaternion(body, q);
-  const dReal* after = dBodyGetQuaternion(body);
-  return after[0] == q[0] && after[1] == q[1] && after[2] == q[2] && after[3] == q[3];
+// dBodySetQuaternion normalises with the same routine as dNormalize4 (dxSafeNormalize4), so the
+// test runs on a copy: no rotation matrix and no geom update per candidate (the search was 9 %
+// of a chain step). Only called on finite, non-zero quaternions (dNormalize4 reports failure).
+bool isFixed(const dQuaternion q) {
+  dQuaternion c = {q[0], q[1], q[2], q[3]};
+  dNormalize4(c);
+  return c[0] == q[0] && c[1] == q[1] && c[2] == q[2] && c[3] == q[3];
 }
 
 void canonicaliseOrientation(dBodyID body) {
   const dReal* current = dBodyGetQuaternion(body);
   const dQuaternion q = {current[0], current[1], current[2], current[3]};
+  const double norm2 = q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3];
+  if (!std::isfinite(norm2) || norm2 < 0.25) return;  // broken body: health() reports it
   for (int radius = 1; radius <= 4; ++radius) {
     const int width = 2 * radius + 1;
     const int count = width * width * width * width;
@@ -196,7 +201,10 @@ void canonicaliseOrientation(dBodyID body) {
         for (int u = 0; u < std::abs(ulps); ++u)
           c[i] = std::nextafter(c[i], ulps > 0 ? 2.0 : -2.0);
       }
-      if (setIfFixed(body, c)) return;
+      if (isFixed(c)) {
+        dBodySetQuaternion(body, c);
+        return;
+      }
     }
   }
   dBodySetQuaternion(body, q);  // no fixed point nearby (rare): the closest we have
