@@ -7,6 +7,7 @@ planner:
   time_limit: 60.0           # s
   seed: 1                    # same seed, same plan
   goal_radius: 0.5           # m around the goal's ground contact point
+  goal_yaw_tolerance_deg: 20.0  # heading tolerance when a request gives a goal heading
   propagation_step: 0.1      # s of simulation per OMPL propagation step
   min_control_steps: 5       # shortest control (propagation steps)
   max_control_steps: 20      # longest control (propagation steps)

@@ -6,6 +6,7 @@
 #include <fstream>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "cli/cli_parsing.h"
@@ -31,6 +32,7 @@ struct PlanArgs {
   std::string map;
   std::string start;
   std::string goal;
+  std::optional<double> goal_yaw;
   std::string planner;
   int k = 0;
   bool no_heuristic = false;
@@ -106,6 +108,7 @@ int runPlan(const PlanArgs& a) {
     request.goal = Eigen::Vector3d(v[0], v[1], v[2]);
     if (v.size() > 3) request.settings.goal_radius = v[3];
   }
+  request.goal_yaw = a.goal_yaw;
   planning::TrackedPlanner planner(
       map, physics::loadRobotConfig(a.robot_config),
       traversability::loadTraversabilitySettings(a.traversability_config));
@@ -163,6 +166,10 @@ void registerPlanCommand(CLI::App& app) {
   cmd->add_option("--start", a->start,
                   "x,y,z,yaw of the ground contact point (builtin default: its start)");
   cmd->add_option("--goal", a->goal, "x,y,z[,radius] (builtin default: its goal)");
+  cmd->add_option_function<double>(
+      "--goal-yaw", [a](double yaw) { a->goal_yaw = yaw; },
+      "heading to arrive with (rad, like the start's yaw), within the config's "
+      "goal_yaw_tolerance_deg (default: any heading)");
   cmd->add_option("--planner", a->planner, "kpiece | rrt | sst | est | pdst (default from config)");
   cmd->add_option("--controls-per-step", a->k, "k candidates ranked by the heuristic");
   cmd->add_flag("--no-heuristic", a->no_heuristic, "use OMPL's own control samplers");

@@ -45,6 +45,7 @@ nlohmann::json toJson(const planning::PlanResult& r) {
           {"validated", r.validated},
           {"validation_goal_distance_m", number(r.validation_goal_distance_m)},
           {"goal", {r.goal.x(), r.goal.y(), r.goal.z()}},
+          {"goal_yaw", r.goal_yaw ? nlohmann::json(*r.goal_yaw) : nlohmann::json(nullptr)},
           {"h_start", number(r.h_start)},
           {"simulated_time_s", r.simulated_time_s},
           {"settings",
@@ -54,6 +55,7 @@ nlohmann::json toJson(const planning::PlanResult& r) {
             {"model", physics::toString(s.model)},
             {"time_limit", s.time_limit},
             {"goal_radius", s.goal_radius},
+            {"goal_yaw_tolerance_deg", s.goal_yaw_tolerance_deg},
             {"workers", s.workers}}}};
 }
 

@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <functional>
 #include <limits>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -14,11 +15,13 @@
 
 namespace tracked_planner::planning {
 
-/// @brief What to plan: start (ground contact x, y, z and yaw), goal (ground contact point)
-/// and the settings (radius, planner, k, model, time limit, seed...).
+/// @brief What to plan: start (ground contact x, y, z and yaw), goal (ground contact point,
+/// optionally a heading) and the settings (radius, planner, k, model, time limit, seed...).
 struct PlanRequest {
   Eigen::Vector4d start = Eigen::Vector4d::Zero();
   Eigen::Vector3d goal = Eigen::Vector3d::Zero();
+  /// Heading (rad) the robot must reach within settings.goal_yaw_tolerance_deg; unset: any.
+  std::optional<double> goal_yaw;
   PlannerSettings settings;
 };
 
@@ -73,6 +76,7 @@ struct PlanResult {
   /// Chassis poses every propagation step of the validation run (dense path).
   std::vector<Eigen::Isometry3d> trajectory;
   Eigen::Vector3d goal = Eigen::Vector3d::Zero();  ///< the goal snapped to the surface
+  std::optional<double> goal_yaw;                  ///< the requested heading, if any
   double h_start = std::numeric_limits<double>::quiet_NaN();
   double simulated_time_s = 0.0;  ///< physics time simulated while planning
   std::vector<ExpandedMotion> motions;

@@ -31,6 +31,9 @@ void validate(const PlannerSettings& s) {
   requirePositive(s.time_limit, "time_limit");
   if (s.time_limit > 24 * 3600.0) bad("time_limit must be at most one day");
   requirePositive(s.goal_radius, "goal_radius");
+  if (!(s.goal_yaw_tolerance_deg > 0.0 && s.goal_yaw_tolerance_deg <= 180.0)) {
+    bad("goal_yaw_tolerance_deg must be in (0, 180]");
+  }
   requirePositive(s.propagation_step, "propagation_step");
   if (s.min_control_steps < 1 || s.max_control_steps < s.min_control_steps) {
     bad("control steps need 1 <= min_control_steps <= max_control_steps");
@@ -71,6 +74,8 @@ PlannerSettings loadPlannerSettings(const std::string& path) {
         s.seed = v.as<std::uint32_t>();
       else if (key == "goal_radius")
         s.goal_radius = v.as<double>();
+      else if (key == "goal_yaw_tolerance_deg")
+        s.goal_yaw_tolerance_deg = v.as<double>();
       else if (key == "propagation_step")
         s.propagation_step = v.as<double>();
       else if (key == "min_control_steps")

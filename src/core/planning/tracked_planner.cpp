@@ -15,6 +15,7 @@
 
 #include "tracked_planner/physics/simulation.h"
 #include "tracked_planner/planning/candidate_ranker.h"
+#include "tracked_planner/planning/contact_goal.h"
 #include "tracked_planner/planning/heuristic_samplers.h"
 #include "tracked_planner/planning/physics_propagator.h"
 #include "tracked_planner/planning/physics_state_space.h"
@@ -37,22 +38,6 @@ double secondsSince(Clock::time_point t0) {
 }
 
 // Reached when the ground contact point under the chassis is within the radius of the goal.
-class ContactGoal : public ob::GoalRegion {
- public:
-  ContactGoal(const ob::SpaceInformationPtr& si, const PhysicsStateSpace* space,
-              const Eigen::Vector3d& goal, double radius)
-      : ob::GoalRegion(si), space_(space), goal_(goal) {
-    setThreshold(radius);
-  }
-  double distanceGoal(const ob::State* state) const override {
-    return (space_->contactPoint(state) - goal_).norm();
-  }
-
- private:
-  const PhysicsStateSpace* space_;
-  Eigen::Vector3d goal_;
-};
-
 // Chassis position bounds: the map's x/y extent plus a margin, generous in z.
 Eigen::AlignedBox3d chassisBounds(const octomap::OcTree& map, double margin) {
   double x0, y0, z0, x1, y1, z1;
@@ -106,6 +91,9 @@ PlanResult TrackedPlanner::planOrThrow(const PlanRequest& request, const PlanCal
   validate(s);
   requireFinite(request.start, Status::kInvalidStart, "start");
   requireFinite(request.goal, Status::kInvalidGoal, "goal");
+  if (request.goal_yaw && !std::isfinite(*request.goal_yaw)) {
+    throw Error(Status::kInvalidGoal, "goal yaw is not finite");
+  }
   PlanResult result;
   result.seed = s.seed;
   result.settings = s;
@@ -119,6 +107,7 @@ PlanResult TrackedPlanner::planOrThrow(const PlanRequest& request, const PlanCal
   auto heuristic =
       std::make_shared<const traversability::Heuristic>(graph(), request.goal, s.goal_radius);
   result.goal = heuristic->goal();
+  result.goal_yaw = request.goal_yaw;
   // The graph of a large map takes seconds on its first plan: a cancel meanwhile counts.
   if (callbacks.cancel != nullptr && callbacks.cancel->load()) {
     throw Error(Status::kTimeout, "cancelled before the search started");
@@ -192,7 +181,9 @@ PlanResult TrackedPlanner::planOrThrow(const PlanRequest& request, const PlanCal
   }
   auto pdef = std::make_shared<ob::ProblemDefinition>(si);
   pdef->addStartState(start);
-  auto goal = std::make_shared<ContactGoal>(si, space.get(), heuristic->goal(), s.goal_radius);
+  auto goal = std::make_shared<ContactGoal>(si, space.get(), heuristic->goal(), s.goal_radius,
+                                            ground_offset, request.goal_yaw,
+                                            s.goal_yaw_tolerance_deg * M_PI / 180.0);
   pdef->setGoal(goal);
   ob::PlannerPtr planner = makePlanner(s.planner, si, s.planner_params);
   planner->setProblemDefinition(pdef);
@@ -271,8 +262,9 @@ PlanResult TrackedPlanner::planOrThrow(const PlanRequest& request, const PlanCal
     result.goal_distance_m = goal->distanceGoal(path.getState(path.getStateCount() - 1));
     const ValidationResult v = validatePlan(map_, robot_, s.model, request.start, result.path,
                                             heuristic->goal(), s.goal_radius, s.propagation_step);
-    result.validated = v.reached;
-    result.validation_goal_distance_m = v.goal_distance_m;
+    // The goal's own measure (heading included) on the re-simulation's final pose.
+    result.validation_goal_distance_m = goal->distanceOf(v.trajectory.back());
+    result.validated = v.reached && result.validation_goal_distance_m <= s.goal_radius;
     result.trajectory = v.trajectory;
   }
   const std::string why_stopped = describe(stop.reason());

@@ -3,6 +3,7 @@
 #include <limits>
 
 #include "planning_test_utils.h"
+#include "tracked_planner/planning/contact_goal.h"
 #include "tracked_planner/planning/scenarios.h"
 #include "tracked_planner/planning/tracked_planner.h"
 #include "tracked_planner/terrain/builtin_worlds.h"
@@ -79,6 +80,9 @@ TEST_F(BadRequests, EachGetsItsTypedStatusAndAMessage) {
       {"k = 0", [](PlanRequest& r) { r.settings.controls_per_step = 0; }, Status::kInvalidInput},
       {"time limit 0", [](PlanRequest& r) { r.settings.time_limit = 0.0; }, Status::kInvalidInput},
       {"NaN goal", [](PlanRequest& r) { r.goal.x() = std::nan(""); }, Status::kInvalidGoal},
+      {"NaN goal yaw", [](PlanRequest& r) { r.goal_yaw = std::nan(""); }, Status::kInvalidGoal},
+      {"goal yaw tolerance 0", [](PlanRequest& r) { r.settings.goal_yaw_tolerance_deg = 0.0; },
+       Status::kInvalidInput},
       {"NaN start", [](PlanRequest& r) { r.start.y() = std::nan(""); }, Status::kInvalidStart},
       {"goal in the air", [](PlanRequest& r) { r.goal = Eigen::Vector3d(5.0, 0.0, 3.0); },
        Status::kInvalidGoal},
@@ -96,6 +100,28 @@ TEST_F(BadRequests, EachGetsItsTypedStatusAndAMessage) {
     EXPECT_FALSE(r.message.empty()) << c.what;
     EXPECT_TRUE(r.path.empty()) << c.what;
   }
+}
+
+TEST(TrackedPlanner, AGoalHeadingIsReachedAndValidated) {
+  // 3 m ahead on flat ground, arriving sideways (+y): the position alone is reached by driving
+  // straight, the heading needs a turn.
+  auto world = terrain::makeBuiltinWorld("flat", 0.05);
+  TrackedPlanner planner(world.tree, test::shippedRobot(), test::shippedTraversability());
+  PlanRequest r;
+  r.goal = Eigen::Vector3d(3.0, 0.0, 0.0);
+  r.goal_yaw = M_PI / 2;
+  r.settings = test::shippedPlannerSettings();
+  r.settings.time_limit = 60.0;
+  r.settings.seed = 3;
+  const PlanResult result = planner.plan(r);
+  ASSERT_EQ(toString(result.status), "exact_solution") << result.message;
+  EXPECT_TRUE(result.validated) << result.message;
+  const double tolerance = r.settings.goal_yaw_tolerance_deg * M_PI / 180.0;
+  EXPECT_LE(headingError(result.path.back().pose, M_PI / 2), tolerance);
+  EXPECT_LE(headingError(result.trajectory.back(), M_PI / 2), tolerance);
+  EXPECT_LE(result.validation_goal_distance_m, r.settings.goal_radius);
+  ASSERT_TRUE(result.goal_yaw.has_value());
+  EXPECT_EQ(*result.goal_yaw, M_PI / 2);
 }
 
 TEST(TrackedPlanner, IsolatedGoalIsUnreachableAndAGoalInsideItInvalid) {

@@ -1,0 +1,43 @@
+#pragma once
+
+#include <optional>
+
+#include <ompl/base/goals/GoalRegion.h>
+#include <Eigen/Geometry>
+
+#include "tracked_planner/planning/physics_state_space.h"
+
+namespace tracked_planner::planning {
+
+/// @brief Absolute heading error (rad, in [0, pi]) of a chassis pose from `yaw`.
+double headingError(const Eigen::Isometry3d& chassis, double yaw);
+
+/// @brief The goal region: the robot's ground contact point within `radius` of the goal and,
+/// when a goal yaw is given, its heading within `yaw_tolerance` (rad) of it.
+///
+/// distanceGoal() is the contact point's distance, plus, while the heading is outside its
+/// tolerance, the radius and 0.5 m per radian of excess: below the threshold exactly when both
+/// conditions hold, and still ordering approximate solutions sensibly.
+class ContactGoal : public ompl::base::GoalRegion {
+ public:
+  /// @brief A goal at `goal` (metres, world) for states of `space`, whose base_link is
+  /// `ground_offset` above the ground contact point.
+  ContactGoal(const ompl::base::SpaceInformationPtr& si, const PhysicsStateSpace* space,
+              const Eigen::Vector3d& goal, double radius, double ground_offset,
+              std::optional<double> yaw = {}, double yaw_tolerance = 0.0);
+
+  /// @brief See the class comment.
+  double distanceGoal(const ompl::base::State* state) const override;
+
+  /// @brief The same measure for a chassis pose (e.g. the end of a re-simulation).
+  double distanceOf(const Eigen::Isometry3d& chassis) const;
+
+ private:
+  const PhysicsStateSpace* space_;
+  Eigen::Vector3d goal_;
+  double ground_offset_;
+  std::optional<double> yaw_;
+  double yaw_tolerance_;
+};
+
+}  // namespace tracked_planner::planning
