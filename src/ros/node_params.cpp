@@ -50,10 +50,21 @@ std::string readName(const ros::NodeHandle& pnh, const std::string& name, std::s
 }
 
 std::size_t readCount(const ros::NodeHandle& pnh, const std::string& name, std::size_t value) {
-  int v = static_cast<int>(value);
-  read(pnh, name, v, "an integer");
-  if (v < 1) bad(pnh, name, "must be >= 1, got " + std::to_string(v));
-  return static_cast<std::size_t>(v);
+  if (!pnh.hasParam(name)) return value;
+  XmlRpc::XmlRpcValue v;
+  pnh.getParam(name, v);
+  // XML-RPC integers are 32-bit: larger counts (max_map_columns) may be given as doubles.
+  double count = 0.0;
+  if (v.getType() == XmlRpc::XmlRpcValue::TypeInt) {
+    count = static_cast<int>(v);
+  } else if (v.getType() == XmlRpc::XmlRpcValue::TypeDouble) {
+    count = static_cast<double>(v);
+    if (count != std::floor(count)) bad(pnh, name, "must be an integer");
+  } else {
+    bad(pnh, name, "must be an integer");
+  }
+  if (!(count >= 1.0 && count < 1e18)) bad(pnh, name, "must be >= 1, got " + std::to_string(count));
+  return static_cast<std::size_t>(count);
 }
 
 // A core loader's Error names the key inside the file; prefix the parameter holding the path.
@@ -74,6 +85,10 @@ PlannerNodeParams loadPlannerNodeParams(const ros::NodeHandle& pnh) {
   p.map_frame = readName(pnh, "map_frame", p.map_frame);
   p.robot_frame = readName(pnh, "robot_frame", p.robot_frame);
   p.tf_timeout = readNonNegative(pnh, "tf_timeout", p.tf_timeout);
+  p.tf_max_age = readNonNegative(pnh, "tf_max_age", p.tf_max_age);
+  p.map_limits.max_bytes = readCount(pnh, "max_map_bytes", p.map_limits.max_bytes);
+  p.map_limits.max_nodes = readCount(pnh, "max_map_nodes", p.map_limits.max_nodes);
+  p.map_limits.max_columns = readCount(pnh, "max_map_columns", p.map_limits.max_columns);
   p.max_marker_motions = readCount(pnh, "max_marker_motions", p.max_marker_motions);
   p.max_marker_vertices = readCount(pnh, "max_marker_vertices", p.max_marker_vertices);
   p.robot = loadFile(pnh, "robot_config",
@@ -94,6 +109,7 @@ PlannerNodeParams loadPlannerNodeParams(const ros::NodeHandle& pnh) {
     if (seed < 0) bad(pnh, "seed", "must be >= 0");
     s.seed = static_cast<std::uint32_t>(seed);
   }
+  s.max_tree_states = readCount(pnh, "max_tree_states", s.max_tree_states);
   std::string model;
   if (read(pnh, "model", model, "a string")) {
     try {

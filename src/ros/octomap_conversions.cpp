@@ -11,8 +11,9 @@ void treeToMessage(const octomap::OcTree& tree, bool binary, tracked_planner::Oc
   msg.data = terrain::octreeToMessageData(tree, binary);
 }
 
-std::shared_ptr<octomap::OcTree> messageToTree(const tracked_planner::Octomap& msg) {
-  return terrain::octreeFromMessageData(msg.binary, msg.id, msg.resolution, msg.data);
+std::shared_ptr<octomap::OcTree> messageToTree(const tracked_planner::Octomap& msg,
+                                               const terrain::MapLimits& limits) {
+  return terrain::octreeFromMessageData(msg.binary, msg.id, msg.resolution, msg.data, limits);
 }
 
 }  // namespace tracked_planner::ros_layer

@@ -16,6 +16,20 @@ bool finite(const geometry_msgs::Point& p) {
   return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z);
 }
 
+bool finite(const geometry_msgs::Quaternion& q) {
+  return std::isfinite(q.x) && std::isfinite(q.y) && std::isfinite(q.z) && std::isfinite(q.w);
+}
+
+// Position and orientation finite, else Error(status) naming `what`.
+void requireFinite(const geometry_msgs::Pose& pose, Status status, const std::string& what) {
+  if (!finite(pose.position)) throw Error(status, what + " is not finite");
+  if (!finite(pose.orientation)) throw Error(status, what + " orientation is not finite");
+}
+
+bool sameMap(const tracked_planner::Octomap& a, const tracked_planner::Octomap& b) {
+  return a.data == b.data && a.binary == b.binary && a.resolution == b.resolution && a.id == b.id;
+}
+
 // An all-zero quaternion (a request that left orientation out) means "no rotation".
 geometry_msgs::Quaternion sanitised(const geometry_msgs::Quaternion& q) {
   geometry_msgs::Quaternion out = q;
@@ -108,7 +122,17 @@ std::shared_ptr<planning::TrackedPlanner> PlannerNode::currentPlanner() {
   return planner_;
 }
 
+void PlannerNode::shutdown() {
+  shutdown_ = true;
+  action_cancel_ = true;
+}
+
 void PlannerNode::onMap(const tracked_planner::Octomap::ConstPtr& msg) {
+  {
+    // A publisher repeating a refused map is told once.
+    std::lock_guard<std::mutex> lock(planner_mutex_);
+    if (last_refused_map_ && sameMap(*last_refused_map_, *msg)) return;
+  }
   try {
     if (!msg->header.frame_id.empty() && msg->header.frame_id != params_.map_frame) {
       ROS_WARN_THROTTLE(10.0, "map in frame '%s', expected '%s': using it as '%s'",
@@ -118,25 +142,38 @@ void PlannerNode::onMap(const tracked_planner::Octomap::ConstPtr& msg) {
     {
       // Publishers republish the same map at a rate: keep the planner and its graph then.
       std::lock_guard<std::mutex> lock(planner_mutex_);
-      if (last_map_ && last_map_->data == msg->data && last_map_->binary == msg->binary &&
-          last_map_->resolution == msg->resolution && last_map_->id == msg->id) {
-        return;
-      }
+      if (last_map_ && sameMap(*last_map_, *msg)) return;
     }
-    auto planner = std::make_shared<planning::TrackedPlanner>(messageToTree(*msg), params_.robot,
-                                                              params_.traversability);
+    // The stream's size, node count, nesting and extent are checked before any allocation.
+    auto planner = std::make_shared<planning::TrackedPlanner>(
+        messageToTree(*msg, params_.map_limits), params_.robot, params_.traversability);
     std::lock_guard<std::mutex> lock(planner_mutex_);
     planner_ = std::move(planner);  // a running plan holds its own reference to the old one
     last_map_ = msg;
     ROS_INFO("tracked_planner: new map (%s, %.3f m, %zu bytes)", msg->id.c_str(), msg->resolution,
              msg->data.size());
+  } catch (const Error& e) {
+    refuseMap(msg, e.status(), e.what());
   } catch (const std::exception& e) {
-    ROS_ERROR("tracked_planner: ignoring a map: %s", e.what());
+    refuseMap(msg, Status::kError, e.what());
   }
+}
+
+void PlannerNode::refuseMap(const tracked_planner::Octomap::ConstPtr& msg, Status status,
+                            const std::string& why) {
+  bool have_map = false;
+  {
+    std::lock_guard<std::mutex> lock(planner_mutex_);
+    last_refused_map_ = msg;
+    have_map = planner_ != nullptr;
+  }
+  ROS_ERROR("tracked_planner: map refused (%s): %s; %s", toString(status).c_str(), why.c_str(),
+            have_map ? "planning continues on the previous map" : "still no map");
 }
 
 geometry_msgs::PoseStamped PlannerNode::toMapFrame(const geometry_msgs::PoseStamped& pose,
                                                    Status status, const std::string& what) const {
+  requireFinite(pose.pose, status, what);
   geometry_msgs::PoseStamped in = pose;
   in.pose.orientation = sanitised(pose.pose.orientation);
   if (in.header.frame_id.empty() || in.header.frame_id == params_.map_frame) {
@@ -171,7 +208,6 @@ planning::PlanRequest PlannerNode::makeRequest(const PlanQuery& q) const {
   if (q.seed != 0) s.seed = q.seed;
   planning::validate(s);
 
-  if (!finite(q.goal.pose.position)) throw Error(Status::kInvalidGoal, "goal is not finite");
   const auto goal = toMapFrame(q.goal, Status::kInvalidGoal, "goal");
   r.goal = Eigen::Vector3d(goal.pose.position.x, goal.pose.position.y, goal.pose.position.z);
 
@@ -184,12 +220,19 @@ planning::PlanRequest PlannerNode::makeRequest(const PlanQuery& q) const {
       throw Error(Status::kInvalidStart, "no robot pose (tf " + params_.map_frame + " -> " +
                                              params_.robot_frame + "): " + e.what());
     }
+    // Stamp 0: a chain of static transforms, which never goes stale.
+    const double age = (ros::Time::now() - tf.header.stamp).toSec();
+    if (params_.tf_max_age > 0.0 && !tf.header.stamp.isZero() && age > params_.tf_max_age) {
+      throw Error(Status::kInvalidStart, "robot pose (tf " + params_.map_frame + " -> " +
+                                             params_.robot_frame + ") is " + std::to_string(age) +
+                                             " s old, more than tf_max_age (" +
+                                             std::to_string(params_.tf_max_age) + " s)");
+    }
     const Eigen::Isometry3d chassis = tf2::transformToEigen(tf);
     const Eigen::Vector3d contact =
         planning::contactPointOf(chassis, params_.robot.vehicle.groundOffset());
     r.start = Eigen::Vector4d(contact.x(), contact.y(), contact.z(), yawOf(chassis.linear()));
   } else {
-    if (!finite(q.start.pose.position)) throw Error(Status::kInvalidStart, "start is not finite");
     const auto start = toMapFrame(q.start, Status::kInvalidStart, "start");
     const auto& p = start.pose.position;
     r.start = Eigen::Vector4d(p.x, p.y, p.z, yawOf(start.pose.orientation));
@@ -200,6 +243,7 @@ planning::PlanRequest PlannerNode::makeRequest(const PlanQuery& q) const {
 planning::PlanResult PlannerNode::plan(
     const PlanQuery& query, const std::atomic<bool>* cancel,
     std::function<void(const planning::PlanProgress&)> progress) {
+  if (shutdown_) return failure(Status::kError, "the node is shutting down");
   if (busy_.exchange(true)) {
     return failure(Status::kError,
                    "another plan is running: requests are refused while planning, not queued; "
@@ -221,7 +265,7 @@ planning::PlanResult PlannerNode::plan(
     return failure(e.status(), e.what());
   }
   planning::PlanCallbacks callbacks;
-  callbacks.cancel = cancel;
+  callbacks.cancel = cancel != nullptr ? cancel : &shutdown_;  // shutdown() sets both
   callbacks.progress = std::move(progress);
   callbacks.record_motions = motions_pub_.getNumSubscribers() > 0;
   planning::PlanResult result = planner->plan(request, callbacks);
@@ -275,7 +319,7 @@ bool PlannerNode::onPlanService(tracked_planner::Plan::Request& req,
 
 void PlannerNode::onPlanAction(const tracked_planner::PlanGoalConstPtr& goal) {
   // A cancel that came before this callback started counts too.
-  action_cancel_ = action_server_->isPreemptRequested();
+  action_cancel_ = action_server_->isPreemptRequested() || shutdown_;
   auto progress = [this](const planning::PlanProgress& p) {
     tracked_planner::PlanFeedback feedback;
     feedback.elapsed = p.elapsed_s;

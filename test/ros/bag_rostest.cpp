@@ -66,12 +66,5 @@ TEST(BagTest, PlaysARecordedMapIntoAFreshNode) {
 }  // namespace tracked_planner::ros_layer
 
 int main(int argc, char** argv) {
-  ::testing::InitGoogleTest(&argc, argv);
-  ros::init(argc, argv, "bag_rostest");
-  ros::NodeHandle nh;
-  ros::AsyncSpinner spinner(2);
-  spinner.start();
-  const int rc = RUN_ALL_TESTS();
-  ros::shutdown();
-  return rc;
+  return tracked_planner::ros_layer::testing::rostestMain(argc, argv, "bag_rostest");
 }

@@ -2,6 +2,8 @@
 // order: first without a map, then with the builtin step world published by the test.
 #include <gtest/gtest.h>
 
+#include <atomic>
+#include <chrono>
 #include <cmath>
 #include <future>
 #include <iostream>
@@ -135,50 +137,85 @@ TEST_F(PlannerNodeTest, PlansOnAPublishedMapAndPublishesMarkers) {
 
 TEST_F(PlannerNodeTest, BadRequestsGetTypedStatuses) {
   const double nan = std::numeric_limits<double>::quiet_NaN();
+  const double inf = std::numeric_limits<double>::infinity();
   struct Case {
     const char* what;
     std::function<void(tracked_planner::Plan::Request&)> change;
     const char* status;
+    const char* words;  // the message must contain them
   };
   const std::vector<Case> cases = {
-      {"NaN goal", [&](auto& r) { r.goal.pose.position.x = nan; }, "invalid_goal"},
-      {"goal off the map", [](auto& r) { r.goal = pose("map", 80.0, 80.0, 0.0); }, "invalid_goal"},
-      {"unknown planner", [](auto& r) { r.planner = "astar"; }, "invalid_input"},
-      {"negative time limit", [](auto& r) { r.time_limit = -1.0; }, "invalid_input"},
-      {"NaN time limit", [&](auto& r) { r.time_limit = nan; }, "invalid_input"},
-      {"k < 0", [](auto& r) { r.controls_per_step = -1; }, "invalid_input"},
-      {"k too large", [](auto& r) { r.controls_per_step = 100000; }, "invalid_input"},
-      {"negative goal radius", [](auto& r) { r.goal_radius = -0.5; }, "invalid_input"},
+      {"NaN goal", [&](auto& r) { r.goal.pose.position.x = nan; }, "invalid_goal",
+       "goal is not finite"},
+      {"infinite goal", [&](auto& r) { r.goal.pose.position.z = -inf; }, "invalid_goal",
+       "goal is not finite"},
+      {"NaN goal orientation", [&](auto& r) { r.goal.pose.orientation.w = nan; }, "invalid_goal",
+       "goal orientation is not finite"},
+      {"goal off the map", [](auto& r) { r.goal = pose("map", 80.0, 80.0, 0.0); }, "invalid_goal",
+       "goal"},
+      {"unknown planner", [](auto& r) { r.planner = "astar"; }, "invalid_input",
+       "unknown planner 'astar'"},
+      {"negative time limit", [](auto& r) { r.time_limit = -1.0; }, "invalid_input",
+       "time_limit must be >= 0"},
+      {"NaN time limit", [&](auto& r) { r.time_limit = nan; }, "invalid_input",
+       "time_limit must be >= 0"},
+      {"huge time limit", [](auto& r) { r.time_limit = 1e12; }, "invalid_input",
+       "time_limit must be at most one day"},
+      {"k < 0", [](auto& r) { r.controls_per_step = -1; }, "invalid_input",
+       "controls_per_step must be in [1, 1024]"},
+      {"k = 10^6", [](auto& r) { r.controls_per_step = 1000000; }, "invalid_input",
+       "controls_per_step must be in [1, 1024]"},
+      {"negative goal radius", [](auto& r) { r.goal_radius = -0.5; }, "invalid_input",
+       "goal_radius must be >= 0"},
       {"goal frame tf does not know", [](auto& r) { r.goal.header.frame_id = "nowhere"; },
-       "invalid_goal"},
+       "invalid_goal", "goal frame 'nowhere' has no transform to 'map'"},
       {"start frame tf does not know", [](auto& r) { r.start.header.frame_id = "nowhere"; },
-       "invalid_start"},
-      {"NaN start", [&](auto& r) { r.start.pose.position.y = nan; }, "invalid_start"},
-      {"robot pose without tf", [](auto& r) { r.start.header.frame_id = ""; }, "invalid_start"},
+       "invalid_start", "start frame 'nowhere' has no transform to 'map'"},
+      {"NaN start", [&](auto& r) { r.start.pose.position.y = nan; }, "invalid_start",
+       "start is not finite"},
+      {"infinite start orientation", [&](auto& r) { r.start.pose.orientation.z = inf; },
+       "invalid_start", "start orientation is not finite"},
+      {"robot pose without tf", [](auto& r) { r.start.header.frame_id = ""; }, "invalid_start",
+       "no robot pose (tf map -> base_link)"},
   };
   for (const auto& c : cases) {
     auto req = goodRequest();
     c.change(req);
     const auto res = callPlan(req);
     EXPECT_EQ(res.status, c.status) << c.what << ": " << res.message;
-    EXPECT_FALSE(res.message.empty()) << c.what;
+    EXPECT_NE(res.message.find(c.words), std::string::npos) << c.what << ": " << res.message;
     EXPECT_TRUE(res.path.poses.empty()) << c.what;
   }
-  // The node survived all of them.
-  expectGoodPath(callPlan(goodRequest()), world().start[0], world().start[1]);
+  // The node survived all of them. Zero quaternions (orientation left out) and zero k and
+  // time limit (the configured defaults) are fine.
+  auto req = goodRequest();
+  req.start.pose.orientation.w = 0.0;
+  req.goal.pose.orientation.w = 0.0;
+  req.controls_per_step = 0;
+  req.time_limit = 0.0;
+  expectGoodPath(callPlan(req), world().start[0], world().start[1]);
+}
+
+// A request that cannot finish soon: 1024 candidates simulated per expansion.
+tracked_planner::Plan::Request slowRequest(double time_limit) {
+  auto req = goodRequest();
+  req.controls_per_step = 1024;
+  req.time_limit = time_limit;
+  return req;
 }
 
 TEST_F(PlannerNodeTest, ConcurrentRequestIsRefused) {
-  auto first = std::async(std::launch::async, [] { return callPlan(goodRequest()); });
-  ros::Duration(0.3).sleep();
+  auto first = std::async(std::launch::async, [] { return callPlan(slowRequest(3.0)); });
+  ros::Duration(1.0).sleep();
+  ASSERT_NE(first.wait_for(std::chrono::seconds(0)), std::future_status::ready);
   const auto second = callPlan(goodRequest());
-  const bool first_still_running =
-      first.wait_for(std::chrono::seconds(0)) != std::future_status::ready;
-  if (first_still_running) {
-    EXPECT_EQ(second.status, "error");
-    EXPECT_NE(second.message.find("another plan is running"), std::string::npos) << second.message;
-  }
-  EXPECT_EQ(first.get().status, "exact_solution");
+  EXPECT_EQ(second.status, "error");
+  EXPECT_NE(second.message.find("another plan is running"), std::string::npos) << second.message;
+  const auto res = first.get();
+  EXPECT_TRUE(res.status == "approximate_solution" || res.status == "timeout") << res.status;
+  EXPECT_EQ(res.message.rfind("time limit reached", 0), 0u) << res.message;
+  // Free again afterwards.
+  expectGoodPath(callPlan(goodRequest()), world().start[0], world().start[1]);
 }
 
 TEST_F(PlannerNodeTest, PlansFromTheRobotTfPose) {
@@ -246,16 +283,39 @@ TEST_F(PlannerNodeTest, ActionCancelStopsThePlan) {
   expectGoodPath(callPlan(goodRequest()), world().start[0], world().start[1]);
 }
 
+// Cancel in the middle of a search whose expansions each take many seconds: the result (the
+// best partial path, marked approximate) must arrive within a second of the cancel.
+TEST_F(PlannerNodeTest, ActionCancelMidSearchReturnsWithinASecond) {
+  actionlib::SimpleActionClient<tracked_planner::PlanAction> client("/tracked_planner/plan_action",
+                                                                    false);
+  ASSERT_TRUE(client.waitForServer(ros::Duration(10.0)));
+  auto goal = actionGoal();
+  goal.controls_per_step = 1024;
+  std::atomic<bool> searching{false};
+  client.sendGoal(goal, {}, {}, [&](const tracked_planner::PlanFeedbackConstPtr&) {
+    searching = true;  // the first feedback comes when the search starts
+  });
+  ASSERT_TRUE(waitFor([&] { return searching.load(); }, 20.0));
+  ros::Duration(1.5).sleep();  // well inside the first expansion
+  const auto t0 = std::chrono::steady_clock::now();
+  client.cancelGoal();
+  ASSERT_TRUE(client.waitForResult(ros::Duration(20.0)));
+  const double latency =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  std::cout << "action cancel -> result: " << latency << " s" << std::endl;
+  EXPECT_LT(latency, 1.0);
+  EXPECT_EQ(client.getState(), actionlib::SimpleClientGoalState::PREEMPTED)
+      << client.getState().toString();
+  const auto& res = *client.getResult();
+  EXPECT_TRUE(res.status == "approximate_solution" || res.status == "timeout") << res.status;
+  EXPECT_EQ(res.message.rfind("cancelled", 0), 0u) << res.message;
+  EXPECT_GT(res.propagations, 0U);
+  expectGoodPath(callPlan(goodRequest()), world().start[0], world().start[1]);
+}
+
 }  // namespace
 }  // namespace tracked_planner::ros_layer
 
 int main(int argc, char** argv) {
-  ::testing::InitGoogleTest(&argc, argv);
-  ros::init(argc, argv, "planner_node_rostest");
-  ros::NodeHandle nh;
-  ros::AsyncSpinner spinner(2);
-  spinner.start();
-  const int rc = RUN_ALL_TESTS();
-  ros::shutdown();
-  return rc;
+  return tracked_planner::ros_layer::testing::rostestMain(argc, argv, "planner_node_rostest");
 }

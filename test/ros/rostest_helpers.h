@@ -6,6 +6,7 @@
 #include <thread>
 
 #include <geometry_msgs/PoseStamped.h>
+#include <gtest/gtest.h>
 #include <ros/ros.h>
 
 #include "tracked_planner/Plan.h"
@@ -33,14 +34,30 @@ inline geometry_msgs::PoseStamped pose(const std::string& frame, double x, doubl
   return p;
 }
 
-/// @brief Calls /tracked_planner/plan; fails the test if the call itself fails.
-inline tracked_planner::Plan::Response callPlan(const tracked_planner::Plan::Request& req) {
+/// @brief Calls a plan service (default /tracked_planner/plan); a failed call itself gives the
+/// status "service call failed".
+inline tracked_planner::Plan::Response callPlan(
+    const tracked_planner::Plan::Request& req,
+    const std::string& service = "/tracked_planner/plan") {
   tracked_planner::Plan srv;
   srv.request = req;
-  if (!ros::service::call("/tracked_planner/plan", srv)) {
+  if (!ros::service::call(service, srv)) {
     srv.response.status = "service call failed";
   }
   return srv.response;
+}
+
+/// @brief The main() of every rostest: gtest and ROS initialised, two spinner threads deliver
+/// messages while the tests wait, ROS shut down at the end.
+inline int rostestMain(int argc, char** argv, const std::string& name) {
+  ::testing::InitGoogleTest(&argc, argv);
+  ros::init(argc, argv, name);
+  ros::NodeHandle nh;
+  ros::AsyncSpinner spinner(2);
+  spinner.start();
+  const int rc = RUN_ALL_TESTS();
+  ros::shutdown();
+  return rc;
 }
 
 }  // namespace tracked_planner::ros_layer::testing

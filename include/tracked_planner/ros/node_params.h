@@ -7,15 +7,18 @@
 
 #include "tracked_planner/physics/robot_config.h"
 #include "tracked_planner/planning/planner_settings.h"
+#include "tracked_planner/terrain/map_limits.h"
 #include "tracked_planner/traversability/settings.h"
 
 namespace tracked_planner::ros_layer {
 
 /// @brief Everything the planner node is configured with (config/default.yaml).
 struct PlannerNodeParams {
-  std::string map_frame = "map";             ///< frame of maps, goals and paths
-  std::string robot_frame = "base_link";     ///< tf frame of the chassis (the start pose)
-  double tf_timeout = 0.5;                   ///< s to wait for a transform
+  std::string map_frame = "map";          ///< frame of maps, goals and paths
+  std::string robot_frame = "base_link";  ///< tf frame of the chassis (the start pose)
+  double tf_timeout = 0.5;                ///< s to wait for a transform
+  double tf_max_age = 2.0;        ///< s a (non-static) robot pose may be old; 0 accepts any age
+  terrain::MapLimits map_limits;  ///< max_map_bytes, max_map_nodes, max_map_columns
   std::size_t max_marker_motions = 50000;    ///< expanded motions drawn (evenly subsampled)
   std::size_t max_marker_vertices = 200000;  ///< traversability vertices drawn (subsampled)
   physics::RobotConfig robot;                ///< from `robot_config`
@@ -26,9 +29,9 @@ struct PlannerNodeParams {
 /// @brief Reads and validates every parameter of the planner node from its private handle.
 ///
 /// The files `robot_config`, `planner_config` and `traversability_config` give the core
-/// settings; `planner`, `controls_per_step`, `time_limit`, `seed`, `goal_radius` and `model`
-/// override single planner keys. Throws Error(kInvalidInput) naming the parameter on a
-/// missing file, a wrong type or a bad value, so the node fails at start-up, not mid-plan.
+/// settings; `planner`, `controls_per_step`, `time_limit`, `seed`, `goal_radius`, `model` and
+/// `max_tree_states` override single planner keys. Throws Error(kInvalidInput) naming the parameter
+/// on a missing file, a wrong type or a bad value, so the node fails at start-up, not mid-plan.
 PlannerNodeParams loadPlannerNodeParams(const ros::NodeHandle& pnh);
 
 /// @brief Parameters of the map publisher node.

@@ -36,7 +36,8 @@ struct PlanQuery {
 /// Thin: it translates ROS to planning::TrackedPlanner and back. One plan runs at a time; a
 /// request arriving while a plan runs is refused (status `error`), never queued, so callers
 /// learn at once and can retry. A map arriving during a plan replaces the planner for the
-/// next plan; the running plan keeps its own shared copy of the old one.
+/// next plan; the running plan keeps its own shared copy of the old one. A map over the
+/// configured limits (node params max_map_*) is refused before it is allocated.
 class PlannerNode {
  public:
   /// @brief Reads the parameters (throws Error naming a bad one) and advertises everything.
@@ -47,8 +48,14 @@ class PlannerNode {
   planning::PlanResult plan(const PlanQuery& query, const std::atomic<bool>* cancel = nullptr,
                             std::function<void(const planning::PlanProgress&)> progress = {});
 
+  /// @brief Cancels a running plan (it returns its partial result within a second) and refuses
+  /// new ones; call before stopping the spinner, which waits for running callbacks.
+  void shutdown();
+
  private:
   void onMap(const tracked_planner::Octomap::ConstPtr& msg);
+  void refuseMap(const tracked_planner::Octomap::ConstPtr& msg, Status status,
+                 const std::string& why);
   void onGoal(const geometry_msgs::PoseStamped::ConstPtr& msg);
   bool onPlanService(tracked_planner::Plan::Request& req, tracked_planner::Plan::Response& res);
   void onPlanAction(const tracked_planner::PlanGoalConstPtr& goal);
@@ -68,8 +75,10 @@ class PlannerNode {
 
   std::mutex planner_mutex_;  // guards planner_ (swapped by onMap)
   std::shared_ptr<planning::TrackedPlanner> planner_;
-  tracked_planner::Octomap::ConstPtr last_map_;  // to skip identical republished maps
+  tracked_planner::Octomap::ConstPtr last_map_;          // to skip identical republished maps
+  tracked_planner::Octomap::ConstPtr last_refused_map_;  // to report a repeated bad map once
   std::atomic<bool> busy_{false};
+  std::atomic<bool> shutdown_{false};  // cancels the running plan, refuses new ones
 
   ros::Subscriber map_sub_;
   ros::Subscriber goal_sub_;
