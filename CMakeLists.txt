@@ -11,8 +11,10 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 option(TRACKED_PLANNER_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
 if(TRACKED_PLANNER_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
-  add_link_options(-fsanitize=address,undefined)
+  # No recovery: undefined behaviour aborts the test instead of printing and passing.
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined
+                      -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined)
 endif()
 
 # The workspace links the repo's entries one by one; resolve the real repo for ../shared.

@@ -28,7 +28,8 @@ APT_PACKAGES := \
   libnanoflann-dev libboost-graph-dev python3-matplotlib python3-numpy clang-format
 VIEWER_PACKAGES := rviz xvfb imagemagick
 
-.PHONY: all deps deps-viewer ws build target test demo rviz-snapshot format format-check clean bench-heuristic bench-planner bench-physics bench bench-full bench-cli
+.PHONY: all deps deps-viewer ws build target test demo rviz-snapshot format format-check clean bench-heuristic bench-planner bench-physics \
+        test-sanitize fuzz-build fuzz bench bench-full bench-cli
 
 all: build
 
@@ -133,12 +134,43 @@ bench-physics: deps ws
 	cd $(WS) && catkin_make $(CMAKE_ARGS) -j$(JOBS) bench_physics
 	taskset -c 0 $(WS)/devel/lib/tracked_planner/bench_physics $(BENCH_ARGS)
 
+# ---------------------------------------------------------------------------------------------
+# Sanitizers and fuzzing (docs/fuzzing.md). Neither is part of `make test`: both take long.
+# ASan + UBSan (no recovery: UB fails the test) build in its own workspace, then every gtest
+# binary runs once; findings and third-party suppressions are in docs/architecture.md.
+SANITIZE_WS ?= $(ROOT)/.ws_sanitize
+SANITIZE_TESTS ?= test_terrain test_traversability test_physics test_planning test_cli \
+                  test_ros_messages
+test-sanitize: deps
+	$(MAKE) --no-print-directory ws WS=$(SANITIZE_WS)
+	cd $(SANITIZE_WS) && catkin_make $(CMAKE_ARGS) -DTRACKED_PLANNER_SANITIZE=ON -j$(JOBS) \
+	  $(SANITIZE_TESTS)
+	bash $(ROOT)/scripts/sanitize_tests.sh $(SANITIZE_WS)/devel/lib/tracked_planner \
+	  $(SANITIZE_WS)/sanitize_logs $(SANITIZE_TESTS)
+
+# libFuzzer targets (fuzz/*_fuzz.cpp) built by clang with ASan + UBSan outside catkin, each run
+# for FUZZ_SECONDS on its seed corpus (fuzz/corpus/NAME); `make fuzz FUZZ_TARGETS=pcd_fuzz`.
+FUZZ_WS ?= $(ROOT)/.ws_fuzz
+FUZZ_SECONDS ?= 60
+FUZZ_TARGETS ?= octomap_message_fuzz octree_bt_fuzz octree_ot_fuzz pcd_fuzz ply_fuzz stl_fuzz \
+                world_spec_fuzz
+FUZZ_PACKAGES := clang-14 libclang-rt-14-dev cmake
+fuzz-build: deps
+	$(call apt_install,$(FUZZ_PACKAGES))
+	@mkdir -p $(FUZZ_WS)
+	cmake -S $(ROOT)/fuzz -B $(FUZZ_WS)/build -DCMAKE_C_COMPILER=clang-14 \
+	  -DCMAKE_CXX_COMPILER=clang++-14 > $(FUZZ_WS)/cmake.log
+	cmake --build $(FUZZ_WS)/build -j$(JOBS) -- $(FUZZ_TARGETS)
+
+fuzz: fuzz-build
+	bash $(ROOT)/scripts/fuzz.sh $(FUZZ_WS) $(FUZZ_SECONDS) $(FUZZ_TARGETS)
+
 format:
-	find $(ROOT)/include $(ROOT)/src $(ROOT)/test $(ROOT)/bench \( -name '*.cpp' -o -name '*.h' \) \
+	find $(ROOT)/include $(ROOT)/src $(ROOT)/test $(ROOT)/bench $(ROOT)/fuzz \( -name '*.cpp' -o -name '*.h' \) \
 	  -print0 | xargs -0 -r clang-format -i
 
 format-check:
-	find $(ROOT)/include $(ROOT)/src $(ROOT)/test $(ROOT)/bench \( -name '*.cpp' -o -name '*.h' \) \
+	find $(ROOT)/include $(ROOT)/src $(ROOT)/test $(ROOT)/bench $(ROOT)/fuzz \( -name '*.cpp' -o -name '*.h' \) \
 	  -print0 | xargs -0 -r clang-format --dry-run -Werror
 
 clean:

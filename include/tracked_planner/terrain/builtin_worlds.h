@@ -21,11 +21,15 @@ struct BuiltinWorld {
   Eigen::Vector3d goal{5.0, 0.0, 0.0};        ///< x, y, z
 };
 
+/// @brief Most voxel columns a builtin world may have (200 m x 200 m at 0.05 m, 16e6, fits).
+constexpr double kMaxBuiltinColumns = 16.2e6;
+
 /// @brief Generates `NAME[:k=v,k=v]` (without the `builtin:` prefix) at the given resolution.
 ///
 /// Names: flat, step (h), stairs (n, rise, run), ramp (angle [deg], length), rubble (seed,
 /// density), two_level (height), rescue. Unknown names or parameters, and non-finite or
-/// out-of-range values, throw Error(kInvalidInput). The same spec always gives the same tree.
+/// out-of-range values, and a resolution too fine for the extent (the octree's addressable cube
+/// or kMaxBuiltinColumns), throw Error(kInvalidInput). The same spec always gives the same tree.
 BuiltinWorld makeBuiltinWorld(const std::string& spec, double resolution);
 
 /// @brief Names of all builtin worlds, for help texts and tests.

@@ -18,12 +18,21 @@ namespace tracked_planner::terrain {
 class HeightMapBuilder {
  public:
   /// @brief A grid covering [x_min, x_max) x [y_min, y_max) with ground top at z = 0.
+  ///
+  /// The caller keeps the grid inside the octree's addressable cube (octreeHalfExtent) and
+  /// its column count reasonable; makeBuiltinWorld() checks both.
   HeightMapBuilder(double resolution, double x_min, double x_max, double y_min, double y_max,
                    double thickness);
 
   /// @brief Raises every column whose centre satisfies `inside` to at least `top(x, y)`.
   void raise(const std::function<bool(double, double)>& inside,
              const std::function<double(double, double)>& top);
+
+  /// @brief Like raise(), visiting only the columns whose centres lie in [x0, x1] x [y0, y1]:
+  /// a feature's cost follows its own area, not the world's.
+  void raise(const std::function<bool(double, double)>& inside,
+             const std::function<double(double, double)>& top, double x0, double x1, double y0,
+             double y1);
 
   /// @brief Raises the columns of an axis-aligned rectangle to at least a constant height.
   void raiseBox(double x0, double x1, double y0, double y1, double top);

@@ -1,5 +1,6 @@
 #include "tracked_planner/terrain/builtin_worlds.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <functional>
@@ -8,6 +9,7 @@
 
 #include "tracked_planner/common/status.h"
 #include "tracked_planner/terrain/height_map_builder.h"
+#include "tracked_planner/terrain/voxel_insert.h"
 #include "tracked_planner/terrain/world_spec.h"
 
 namespace tracked_planner::terrain {
@@ -16,6 +18,7 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kFeatureX = 2.0;  // every feature begins here (convention)
 constexpr double kGoalX = 5.0;
+constexpr double kMaxFeatureHeight = 50.0;  // stairs: n <= 50, rise <= 1 m
 
 double deg2rad(double deg) {
   return deg * kPi / 180.0;
@@ -51,13 +54,14 @@ void scatterRubble(HeightMapBuilder& map, std::uint32_t seed, double density, do
     const double height = base + uniform(rng, 0.03, max_height);
     const double c = std::cos(yaw);
     const double s = std::sin(yaw);
+    const double reach = std::hypot(hx, hy);  // the rotated block lies within this radius
     map.raise(
         [=](double x, double y) {
           const double dx = x - cx;
           const double dy = y - cy;
           return std::abs(c * dx + s * dy) <= hx && std::abs(-s * dx + c * dy) <= hy;
         },
-        [=](double, double) { return height; });
+        [=](double, double) { return height; }, cx - reach, cx + reach, cy - reach, cy + reach);
   }
 }
 
@@ -77,6 +81,29 @@ Extent readExtent(WorldSpec& spec, double default_x_max) {
                 "builtin world '" + spec.name() + "': extent is larger than 200 m");
   }
   return e;
+}
+
+// The grid must fit the octree's 16-bit keys (a world wider than the addressable cube would
+// wrap around), with room for the tallest feature (50 stairs of 1 m), and stay a sane size:
+// a fine resolution over the 200 m extent would otherwise allocate gigabytes before failing.
+void checkGridSize(const WorldSpec& spec, const Extent& e, double resolution) {
+  const double reach = octreeHalfExtent(resolution) - resolution;
+  const double farthest = std::max({-e.x_min, e.x_max, -e.y_min, e.y_max, kMaxFeatureHeight});
+  if (farthest >= reach) {
+    throw Error(Status::kInvalidInput, "builtin world '" + spec.name() + "': resolution " +
+                                           std::to_string(resolution) +
+                                           " m is too fine for the world's extent (the octree "
+                                           "reaches +/-" +
+                                           std::to_string(octreeHalfExtent(resolution)) + " m)");
+  }
+  const double columns =
+      std::ceil((e.x_max - e.x_min) / resolution) * std::ceil((e.y_max - e.y_min) / resolution);
+  if (columns > kMaxBuiltinColumns) {
+    throw Error(Status::kInvalidInput, "builtin world '" + spec.name() + "' needs " +
+                                           std::to_string(columns) + " columns at resolution " +
+                                           std::to_string(resolution) + " m, more than " +
+                                           std::to_string(kMaxBuiltinColumns));
+  }
 }
 
 using Generator = std::function<void(WorldSpec&, HeightMapBuilder&)>;
@@ -190,6 +217,7 @@ BuiltinWorld makeBuiltinWorld(const std::string& text, double resolution) {
   const Extent e = readExtent(spec, spec.name() == "flat" ? 13.0 : 10.0);
   const double thickness = spec.get("thickness", 0.2);
   requireRange(spec, "thickness", thickness, resolution, 5.0);
+  checkGridSize(spec, e, resolution);
   HeightMapBuilder map(resolution, e.x_min, e.x_max, e.y_min, e.y_max, thickness);
   it->second(spec, map);
   spec.rejectUnknown();

@@ -33,9 +33,25 @@ HeightMapBuilder::HeightMapBuilder(double resolution, double x_min, double x_max
 
 void HeightMapBuilder::raise(const std::function<bool(double, double)>& inside,
                              const std::function<double(double, double)>& top_fn) {
-  for (int j = 0; j < ny_; ++j) {
+  raise(inside, top_fn, -HUGE_VAL, HUGE_VAL, -HUGE_VAL, HUGE_VAL);
+}
+
+void HeightMapBuilder::raise(const std::function<bool(double, double)>& inside,
+                             const std::function<double(double, double)>& top_fn, double x0,
+                             double x1, double y0, double y1) {
+  // Grid index range of the centres in [lo, hi], clipped to the grid before any conversion
+  // to int (bounds like 1e9 stand for "to the end of the world").
+  // One column of margin on each side: `inside` decides, the range only has to contain it.
+  auto range = [this](double lo, double hi, int first, int count) {
+    const double a = std::max(std::ceil(lo / resolution_ - 0.5) - 1.0 - first, 0.0);
+    const double b = std::min(std::floor(hi / resolution_ - 0.5) + 1.0 - first, count - 1.0);
+    return std::make_pair(static_cast<int>(a), static_cast<int>(std::max(b, a - 1.0)));
+  };
+  const auto [i_first, i_last] = range(x0, x1, i0_, nx_);
+  const auto [j_first, j_last] = range(y0, y1, j0_, ny_);
+  for (int j = j_first; j <= j_last; ++j) {
     const double y = centre(j0_ + j);
-    for (int i = 0; i < nx_; ++i) {
+    for (int i = i_first; i <= i_last; ++i) {
       const double x = centre(i0_ + i);
       if (inside(x, y)) top(i, j) = std::max(top(i, j), top_fn(x, y));
     }
@@ -44,7 +60,7 @@ void HeightMapBuilder::raise(const std::function<bool(double, double)>& inside,
 
 void HeightMapBuilder::raiseBox(double x0, double x1, double y0, double y1, double height) {
   raise([=](double x, double y) { return x >= x0 && x < x1 && y >= y0 && y < y1; },
-        [=](double, double) { return height; });
+        [=](double, double) { return height; }, x0, x1, y0, y1);
 }
 
 void HeightMapBuilder::addSlab(const Eigen::Vector3d& min, const Eigen::Vector3d& max) {

@@ -1,6 +1,7 @@
 #include "tracked_planner/terrain/voxel_insert.h"
 
 #include <cmath>
+#include <sstream>
 #include <string>
 
 #include "tracked_planner/common/status.h"
@@ -28,9 +29,30 @@ Eigen::Vector3d transformPoint(const Eigen::Vector3d& p, const MapLoadOptions& o
   return p * options.scale + options.translate;
 }
 
+double octreeHalfExtent(double resolution) {
+  return 32768.0 * resolution;
+}
+
+bool inOctreeRange(const octomap::OcTree& tree, const Eigen::Vector3d& p) {
+  // In voxel units, so the comparison is exact where OctoMap's floor() decides.
+  const Eigen::Vector3d scaled = p / tree.getResolution();
+  for (int axis = 0; axis < 3; ++axis) {
+    // Written so that NaN fails too.
+    if (!(scaled[axis] >= -32768.0 && scaled[axis] < 32768.0)) return false;
+  }
+  return true;
+}
+
 void insertOccupied(octomap::OcTree& tree, const Eigen::Vector3d& p) {
+  if (!inOctreeRange(tree, p)) {
+    std::ostringstream what;
+    what << "point (" << p.x() << ", " << p.y() << ", " << p.z()
+         << ") is outside the octree's range of +/-" << octreeHalfExtent(tree.getResolution())
+         << " m at resolution " << tree.getResolution() << " m";
+    throw Error(Status::kInvalidInput, what.str());
+  }
   octomap::OcTreeKey key;
-  if (!tree.coordToKeyChecked(p.x(), p.y(), p.z(), key)) return;
+  if (!tree.coordToKeyChecked(p.x(), p.y(), p.z(), key)) return;  // rounding at the very edge
   // Lazy: inner nodes are recomputed once in finishInsertion().
   tree.setNodeValue(key, tree.getClampingThresMaxLog(), /*lazy_eval=*/true);
 }
