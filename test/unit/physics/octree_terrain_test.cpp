@@ -26,9 +26,10 @@ int collideAt(OctreeTerrain& terrain, dGeomID probe, double x, double y, double 
                   sizeof(dContactGeom));
 }
 
-// A chain link flung away (or a NaN pose) in a long re-simulation queried the octree with a
-// box outside its key range: octomap's bbx leaf iterator then is neither a leaf nor end(), and
-// dereferencing it crashed (the bench's chain check). Such queries must find nothing.
+// The bench's chain check crashed when a chain robot replaying a surface plan drove off the map
+// and fell below the octree's key range (-1638 m at 5 cm): octomap's bbx leaf iterator is then
+// neither a leaf nor end(), and dereferencing it crashed. Such queries (and NaN or infinite
+// boxes) must find nothing.
 TEST(OctreeTerrain, GeomsOutsideTheKeyRangeOrNotFiniteTouchNothing) {
   ensureOdeThread();
   OctreeTerrain terrain(test::world("flat"), nullptr);
