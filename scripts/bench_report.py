@@ -140,6 +140,13 @@ def header(report, name):
                report["host"], report["date"], report.get("git", "?"),
                report.get("load_start", -1), load_end, report.get("elapsed_s", 0),
                report["time_limit_s"], "on" if report.get("chain_check", True) else "off"), ""]
+    share = [r["cpu_s"] / r["wall_s"] for r in report["runs"]
+             if r.get("wall_s", 0) > 1.0 and "cpu_s" in r and r.get("workers", 1) == 1]
+    if share:
+        out += ["CPU share: a 1-worker plan child got a median %.0f %% of one core over its "
+                "lifetime (CPU time / wall time; 100 %% on an otherwise idle machine), so wall-clock "
+                "times here are about %.1fx what they would be on an idle machine." % (
+                    100 * median(share), 1 / max(median(share), 1e-3)), ""]
     if report.get("skipped"):
         out += ["Skipped: " + "; ".join("%s (%s)" % (s["scenario"], s["reason"])
                                         for s in report["skipped"]), ""]

@@ -28,7 +28,9 @@ planning::LoadedScenario loadBenchScenario(const std::string& name,
   // near (10, -5) (z about -0.3), the goal the heuristic benchmark uses: 9.4 m over the open,
   // gently falling part of the site, starting heading +x as in the builtin worlds (so the
   // plan must turn right by about 30 degrees on the way).
-  s.start = Eigen::Vector4d(2.0, 0.0, 0.0, 0.0);
+  // z 0.1: the tops of the 0.1 m voxels there (a start z of 0 or 0.05 puts the robot inside
+  // the terrain).
+  s.start = Eigen::Vector4d(2.0, 0.0, 0.1, 0.0);
   s.goal = Eigen::Vector3d(10.0, -5.0, -0.3);
   s.goal_radius = 0.5;
   terrain::MapLoadOptions options;
