@@ -159,12 +159,12 @@ TEST(PhysicsExplosion, TheStateIsRejectedAndTheWorldRecovers) {
 TEST(PhysicsExplosion, PlanningContinuesPastExplodedMotions) {
   Search f;
   ompl::RNG::setSeed(3);
-  // One propagation step in 37: most motions (5-20 steps) survive, many are cut.
-  auto exploding = std::make_shared<ExplodingPropagator>(f.si.get(), f.propagator, 37, 1e6);
+  // One propagation step in 11: every motion of 11 steps or more is cut by an explosion.
+  auto exploding = std::make_shared<ExplodingPropagator>(f.si.get(), f.propagator, 11, 1e6);
   f.si->setStatePropagator(exploding);
   auto pdef = std::make_shared<ob::ProblemDefinition>(f.si);
   pdef->addStartState(f.start());
-  pdef->setGoal(std::make_shared<ReachX>(f.si, f.space.get(), 1.5));
+  pdef->setGoal(std::make_shared<ReachX>(f.si, f.space.get(), 2.5));
   auto planner = makePlanner("kpiece", f.si, {});
   planner->setProblemDefinition(pdef);
   planner->setup();
