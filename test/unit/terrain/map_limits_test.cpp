@@ -147,8 +147,10 @@ TEST(MapLimits, AHugeClaimedTreeIsRefusedBeforeAllocating) {
   // filling the whole key space.)
   l.max_nodes = 3000000;
   l.max_columns = std::size_t{1} << 32;
-  EXPECT_EQ(octreeFromMessageData(true, "OcTree", 0.05, completeTree(5), l)->size(),
-            1u + 8u + 64u + 512u + 4096u);
+  const auto five = completeTree(5);
+  EXPECT_EQ(octreeFromMessageData(true, "OcTree", 0.05, five, l)->size(),
+            1u + 8u + 64u + 512u + 4096u + 32768u);
+  EXPECT_EQ(scan(five, true, l).nodes, 1u + 8u + 64u + 512u + 4096u + 32768u);
 }
 
 TEST(MapLimits, FileHeadersClaimingGiganticSizesAreRefused) {
