@@ -445,7 +445,12 @@ def plots(all_rows, reports, folder):
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
     written = []
-    rows = [r for _, r in all_rows if r["workers"] == 1]
+    # One row per (scenario, configuration): the first run that measured it.
+    seen, rows = set(), []
+    for _, r in all_rows:
+        if r["workers"] == 1 and (r["scenario"], r["cell"]) not in seen:
+            seen.add((r["scenario"], r["cell"]))
+            rows.append(r)
     scenarios = list(OrderedDict.fromkeys(r["scenario"] for r in rows))
     limit = max(rep["time_limit_s"] for rep in reports)
     if not scenarios:
