@@ -385,6 +385,11 @@ def targets(all_rows):
         v = one[0]["median_time"] / r["median_time"]
         parts.append("%s k=%d: %.2fx" % (r["scenario"], r["k"], v))
         met = (v >= 1.7) if met is None else (met and v >= 1.7)
+    multi = [r for _, r in all_rows if r["workers"] >= 2 and r["k"] >= 4]
+    crashed = sum(len(r["errors"]) for r in multi)
+    if crashed:
+        parts.append("%d of %d runs with 2+ workers ended in an error (see the run's list)" % (
+            crashed, sum(r["runs"] for r in multi)))
     out.append(("2 workers >= 1.7x faster than 1 for k >= 4",
                 "; ".join(parts) if parts else "not measured", met))
     # 4. Models.
