@@ -53,6 +53,7 @@ class OdeWorld {
  private:
   WorldSettings settings_;
   dWorldID world_ = nullptr;
+  dThreadingImplementationID threading_ = nullptr;  ///< this world's own (see the constructor)
   dSpaceID space_ = nullptr;
   dJointGroupID step_group_ = nullptr;
   int pending_contacts_ = 0;

@@ -2,6 +2,8 @@
 
 #include <mutex>
 
+#include <ode/threading_impl.h>
+
 #include "tracked_planner/physics/ode_random.h"
 #include "tracked_planner/physics/ode_runtime.h"
 
@@ -11,6 +13,12 @@ OdeWorld::OdeWorld(const WorldSettings& settings) : settings_(settings) {
   validateWorldSettings(settings_);
   ensureOdeThread();
   world_ = dWorldCreate();
+  // ODE steps a world without its own threading implementation on one process-wide default
+  // instance, which is not re-entrant: worlds stepping on two threads at once corrupt its job
+  // lists (SIGSEGV, "assertion failed in WaitWakeup()"). Each world gets its own.
+  threading_ = dThreadingAllocateSelfThreadedImplementation();
+  dWorldSetStepThreadingImplementation(world_, dThreadingImplementationGetFunctions(threading_),
+                                       threading_);
   dWorldSetGravity(world_, 0.0, 0.0, settings_.gravity);
   dWorldSetERP(world_, settings_.erp);
   dWorldSetCFM(world_, settings_.cfm);
@@ -27,6 +35,7 @@ OdeWorld::~OdeWorld() {
   dJointGroupDestroy(step_group_);
   dSpaceDestroy(space_);
   dWorldDestroy(world_);
+  dThreadingFreeImplementation(threading_);
 }
 
 void OdeWorld::addContact(const dContactGeom& geom, dBodyID b1, dBodyID b2,

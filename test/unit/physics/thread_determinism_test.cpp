@@ -37,10 +37,13 @@ TEST_P(ThreadDeterminism, ConcurrentWorldsMatchASerialRunBitwise) {
   const std::vector<double> serial = drive(map, GetParam(), start, steps);
 
   // Row shuffling draws from the generator every step, so interleaved threads sharing one seed
-  // would diverge from the serial result.
-  std::vector<double> results[2];
-  std::thread workers[2];
-  for (int t = 0; t < 2; ++t)
+  // would diverge from the serial result; and worlds sharing ODE's default threading
+  // implementation crash when they step at the same time. More threads than cores keep the
+  // steps overlapping.
+  constexpr int kThreads = 4;
+  std::vector<double> results[kThreads];
+  std::thread workers[kThreads];
+  for (int t = 0; t < kThreads; ++t)
     workers[t] = std::thread([&, t] { results[t] = drive(map, GetParam(), start, steps); });
   for (auto& w : workers)
     w.join();
