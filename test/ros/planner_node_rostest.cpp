@@ -29,8 +29,11 @@ using testing::callPlan;
 using testing::pose;
 using testing::waitFor;
 
+// A 5 cm step: still a platform to plan onto, but one the robot model climbs from any
+// approach, so these tests exercise the node, not the search's luck at the 15 cm step the
+// surface model only gets up at some angles (test_planning's step scenario covers that).
 const terrain::BuiltinWorld& world() {
-  static const terrain::BuiltinWorld w = terrain::makeBuiltinWorld("step", 0.05);
+  static const terrain::BuiltinWorld w = terrain::makeBuiltinWorld("step:h=0.05", 0.05);
   return w;
 }
 
