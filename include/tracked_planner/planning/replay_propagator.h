@@ -34,8 +34,9 @@ class ReplayPropagator : public ompl::control::StatePropagator {
   bool canPropagateBackward() const override { return false; }
 
   /// @brief Records a motion of one propagation step per state: `steps[i]` follows from
-  /// `control` applied to `source` (i = 0) or to `steps[i - 1]`. The pointers are borrowed until
-  /// the next record() or forget(); the next propagate() calls may replay them in order.
+  /// `control` applied to `source` (i = 0) or to `steps[i - 1]`. `source` is copied, the step
+  /// states are borrowed until the next record() or forget(); the next propagate() calls may
+  /// replay them in order.
   void record(const ompl::base::State* source, const ompl::control::Control* control,
               const std::vector<ompl::base::State*>& steps, std::size_t count);
 
@@ -46,10 +47,10 @@ class ReplayPropagator : public ompl::control::StatePropagator {
   std::size_t replayedSteps() const { return replayed_; }
 
  private:
-  bool bitwiseEqual(const ompl::base::State* a, const ompl::base::State* b) const;
+  bool bitwiseEqual(const ompl::base::State* a, const double* b) const;
 
   std::shared_ptr<const ompl::control::StatePropagator> physics_;
-  const ompl::base::State* source_ = nullptr;
+  std::vector<double> source_;  ///< values of the recorded motion's source state
   std::vector<double> control_;
   std::vector<ompl::base::State*> steps_;
   mutable std::size_t cursor_ = 0;

@@ -25,7 +25,9 @@ ReplayPropagator::ReplayPropagator(ompl::control::SpaceInformation* si,
 void ReplayPropagator::record(const ompl::base::State* source,
                               const ompl::control::Control* control,
                               const std::vector<ompl::base::State*>& steps, std::size_t count) {
-  source_ = source;
+  // The source is copied: a planner may free tree states (SST prunes) before it propagates.
+  const double* v = valuesOf(source);
+  source_.assign(v, v + si_->getStateDimension());
   const double* u = valuesOf(control);
   control_.assign(u, u + si_->getControlSpace()->getDimension());
   steps_.assign(steps.begin(), steps.begin() + static_cast<std::ptrdiff_t>(count));
@@ -33,20 +35,20 @@ void ReplayPropagator::record(const ompl::base::State* source,
 }
 
 void ReplayPropagator::forget() {
-  source_ = nullptr;
+  source_.clear();
   steps_.clear();
   cursor_ = 0;
 }
 
-bool ReplayPropagator::bitwiseEqual(const ompl::base::State* a, const ompl::base::State* b) const {
-  return std::memcmp(valuesOf(a), valuesOf(b), si_->getStateDimension() * sizeof(double)) == 0;
+bool ReplayPropagator::bitwiseEqual(const ompl::base::State* a, const double* b) const {
+  return std::memcmp(valuesOf(a), b, si_->getStateDimension() * sizeof(double)) == 0;
 }
 
 void ReplayPropagator::propagate(const ompl::base::State* state,
                                  const ompl::control::Control* control, double duration,
                                  ompl::base::State* result) const {
   if (cursor_ < steps_.size() && duration == si_->getPropagationStepSize()) {
-    const ompl::base::State* expected = cursor_ == 0 ? source_ : steps_[cursor_ - 1];
+    const double* expected = cursor_ == 0 ? source_.data() : valuesOf(steps_[cursor_ - 1]);
     if (bitwiseEqual(state, expected) &&
         std::memcmp(valuesOf(control), control_.data(), control_.size() * sizeof(double)) == 0) {
       si_->copyState(result, steps_[cursor_++]);
