@@ -10,6 +10,7 @@
 
 #include "cli/cli_parsing.h"
 #include "cli/commands.h"
+#include "tracked_planner/common/heading.h"
 #include "tracked_planner/common/status.h"
 #include "tracked_planner/physics/robot_config.h"
 #include "tracked_planner/physics/simulation.h"
@@ -94,7 +95,7 @@ void runSimulate(const SimulateArgs& args) {
   const Eigen::Isometry3d pose = sim.chassisPose();
   const Eigen::Matrix3d r = pose.linear();
   const physics::Health h = sim.health();
-  const double yaw = std::atan2(r(1, 0), r(0, 0));
+  const double yaw = headingOf(r);
   const double rtf = wall > 0.0 ? sim_time / wall : 0.0;
   const double mean = sim_time > 0.0 ? distance / sim_time : 0.0;
   const Eigen::Vector2d achieved =

@@ -5,6 +5,7 @@
 #include <tf2_eigen/tf2_eigen.h>
 #include <tf2_geometry_msgs/tf2_geometry_msgs.h>
 
+#include "tracked_planner/common/heading.h"
 #include "tracked_planner/planning/plan_validation.h"
 #include "tracked_planner/ros/markers.h"
 #include "tracked_planner/ros/octomap_conversions.h"
@@ -41,14 +42,9 @@ geometry_msgs::Quaternion sanitised(const geometry_msgs::Quaternion& q) {
   return out;
 }
 
-// Heading: the direction the rotated x axis points to in the horizontal plane.
-double yawOf(const Eigen::Matrix3d& r) {
-  return std::atan2(r(1, 0), r(0, 0));
-}
-
 double yawOf(const geometry_msgs::Quaternion& q) {
   const geometry_msgs::Quaternion s = sanitised(q);
-  return yawOf(Eigen::Quaterniond(s.w, s.x, s.y, s.z).normalized().toRotationMatrix());
+  return headingOf(Eigen::Quaterniond(s.w, s.x, s.y, s.z).normalized().toRotationMatrix());
 }
 
 PlanQuery queryOf(const geometry_msgs::PoseStamped& start, const geometry_msgs::PoseStamped& goal,
@@ -231,7 +227,7 @@ planning::PlanRequest PlannerNode::makeRequest(const PlanQuery& q) const {
     const Eigen::Isometry3d chassis = tf2::transformToEigen(tf);
     const Eigen::Vector3d contact =
         planning::contactPointOf(chassis, params_.robot.vehicle.groundOffset());
-    r.start = Eigen::Vector4d(contact.x(), contact.y(), contact.z(), yawOf(chassis.linear()));
+    r.start = Eigen::Vector4d(contact.x(), contact.y(), contact.z(), headingOf(chassis.linear()));
   } else {
     const auto start = toMapFrame(q.start, Status::kInvalidStart, "start");
     const auto& p = start.pose.position;

@@ -20,11 +20,10 @@ double headingError(const Eigen::Isometry3d& chassis, double yaw);
 /// conditions hold, and still ordering approximate solutions sensibly.
 class ContactGoal : public ompl::base::GoalRegion {
  public:
-  /// @brief A goal at `goal` (metres, world) for states of `space`, whose base_link is
-  /// `ground_offset` above the ground contact point.
+  /// @brief A goal at `goal` (metres, world) for states of `space`.
   ContactGoal(const ompl::base::SpaceInformationPtr& si, const PhysicsStateSpace* space,
-              const Eigen::Vector3d& goal, double radius, double ground_offset,
-              std::optional<double> yaw = {}, double yaw_tolerance = 0.0);
+              const Eigen::Vector3d& goal, double radius, std::optional<double> yaw = {},
+              double yaw_tolerance = 0.0);
 
   /// @brief See the class comment.
   double distanceGoal(const ompl::base::State* state) const override;
@@ -35,7 +34,6 @@ class ContactGoal : public ompl::base::GoalRegion {
  private:
   const PhysicsStateSpace* space_;
   Eigen::Vector3d goal_;
-  double ground_offset_;
   std::optional<double> yaw_;
   double yaw_tolerance_;
 };

@@ -57,6 +57,9 @@ class PhysicsStateSpace : public ompl::base::RealVectorStateSpace {
   /// @brief The ground contact point under the chassis (where the heuristic is queried and
   /// the goal is measured).
   Eigen::Vector3d contactPoint(const ompl::base::State* state) const;
+
+  /// @brief Height of base_link above the ground contact point.
+  double groundOffset() const { return ground_offset_; }
   /// @brief Chassis position bounds.
   const Eigen::AlignedBox3d& chassisBounds() const { return bounds_; }
 

@@ -69,16 +69,12 @@ void OdeWorld::addContact(const dContactGeom& geom, dBodyID b1, dBodyID b2,
 }
 
 void OdeWorld::step(unsigned long seed) {
-  if (!settings_.deterministic) {
-    dWorldQuickStep(world_, settings_.step);
-  } else if (odeRandomIsThreadLocal()) {
+  std::unique_lock<std::mutex> lock;  // held through the step when ODE's seed is global
+  if (settings_.deterministic) {
+    if (!odeRandomIsThreadLocal()) lock = std::unique_lock<std::mutex>(odeStepMutex());
     dRandSetSeed(seed);
-    dWorldQuickStep(world_, settings_.step);
-  } else {
-    std::lock_guard<std::mutex> lock(odeStepMutex());
-    dRandSetSeed(seed);
-    dWorldQuickStep(world_, settings_.step);
   }
+  dWorldQuickStep(world_, settings_.step);
   dJointGroupEmpty(step_group_);
   last_contacts_ = pending_contacts_;
   pending_contacts_ = 0;

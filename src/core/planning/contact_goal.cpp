@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "tracked_planner/common/heading.h"
 #include "tracked_planner/planning/plan_validation.h"
 
 namespace tracked_planner::planning {
@@ -10,25 +11,22 @@ constexpr double kMetresPerRadian = 0.5;  // about the robot's half length
 }  // namespace
 
 double headingError(const Eigen::Isometry3d& chassis, double yaw) {
-  const Eigen::Matrix3d r = chassis.rotation();
-  const double heading = std::atan2(r(1, 0), r(0, 0));
-  return std::abs(std::remainder(heading - yaw, 2.0 * M_PI));
+  return std::abs(std::remainder(headingOf(chassis.rotation()) - yaw, 2.0 * M_PI));
 }
 
 ContactGoal::ContactGoal(const ompl::base::SpaceInformationPtr& si, const PhysicsStateSpace* space,
-                         const Eigen::Vector3d& goal, double radius, double ground_offset,
-                         std::optional<double> yaw, double yaw_tolerance)
+                         const Eigen::Vector3d& goal, double radius, std::optional<double> yaw,
+                         double yaw_tolerance)
     : ompl::base::GoalRegion(si),
       space_(space),
       goal_(goal),
-      ground_offset_(ground_offset),
       yaw_(yaw),
       yaw_tolerance_(yaw_tolerance) {
   setThreshold(radius);
 }
 
 double ContactGoal::distanceOf(const Eigen::Isometry3d& chassis) const {
-  double d = (contactPointOf(chassis, ground_offset_) - goal_).norm();
+  double d = (contactPointOf(chassis, space_->groundOffset()) - goal_).norm();
   if (yaw_) {
     const double excess = headingError(chassis, *yaw_) - yaw_tolerance_;
     if (excess > 0.0) d += getThreshold() + kMetresPerRadian * excess;

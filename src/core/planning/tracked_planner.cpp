@@ -37,7 +37,6 @@ double secondsSince(Clock::time_point t0) {
   return std::chrono::duration<double>(Clock::now() - t0).count();
 }
 
-// Reached when the ground contact point under the chassis is within the radius of the goal.
 // Chassis position bounds: the map's x/y extent plus a margin, generous in z.
 Eigen::AlignedBox3d chassisBounds(const octomap::OcTree& map, double margin) {
   double x0, y0, z0, x1, y1, z1;
@@ -181,9 +180,9 @@ PlanResult TrackedPlanner::planOrThrow(const PlanRequest& request, const PlanCal
   }
   auto pdef = std::make_shared<ob::ProblemDefinition>(si);
   pdef->addStartState(start);
-  auto goal = std::make_shared<ContactGoal>(si, space.get(), heuristic->goal(), s.goal_radius,
-                                            ground_offset, request.goal_yaw,
-                                            s.goal_yaw_tolerance_deg * M_PI / 180.0);
+  auto goal =
+      std::make_shared<ContactGoal>(si, space.get(), heuristic->goal(), s.goal_radius,
+                                    request.goal_yaw, s.goal_yaw_tolerance_deg * M_PI / 180.0);
   pdef->setGoal(goal);
   ob::PlannerPtr planner = makePlanner(s.planner, si, s.planner_params);
   planner->setProblemDefinition(pdef);
@@ -262,9 +261,10 @@ PlanResult TrackedPlanner::planOrThrow(const PlanRequest& request, const PlanCal
     result.goal_distance_m = goal->distanceGoal(path.getState(path.getStateCount() - 1));
     const ValidationResult v = validatePlan(map_, robot_, s.model, request.start, result.path,
                                             heuristic->goal(), s.goal_radius, s.propagation_step);
-    // The goal's own measure (heading included) on the re-simulation's final pose.
+    // The goal's own measure (heading included) on the re-simulation's final pose; it is below
+    // the radius only when the position is within it and the heading within its tolerance.
     result.validation_goal_distance_m = goal->distanceOf(v.trajectory.back());
-    result.validated = v.reached && result.validation_goal_distance_m <= s.goal_radius;
+    result.validated = result.validation_goal_distance_m <= s.goal_radius;
     result.trajectory = v.trajectory;
   }
   const std::string why_stopped = describe(stop.reason());
