@@ -35,8 +35,7 @@ TEST(OctomapMessage, TreeSurvivesTheWireInBothFormats) {
     // Serialise exactly as a publisher would and read it back as a subscriber would.
     const ros::SerializedMessage wire = ros::serialization::serializeMessage(msg);
     tracked_planner::Octomap received;
-    ros::serialization::IStream in(wire.message_start,
-                                   static_cast<uint32_t>(wire.num_bytes - 4));
+    ros::serialization::IStream in(wire.message_start, static_cast<uint32_t>(wire.num_bytes - 4));
     ros::serialization::deserialize(in, received);
     EXPECT_EQ(serialise(*messageToTree(received)), serialise(*tree)) << binary;
   }
