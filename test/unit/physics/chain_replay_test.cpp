@@ -1,0 +1,132 @@
+// Chain-model replays of planner control sequences (the benchmark's "valid in chain" check).
+//
+// The chain replays that ended 18 m to 18 km from their goal were robots that drove off the
+// map's edge and fell (18 km is a minute of free fall), not a numerical blow-up: on the ground
+// the chain stays bounded, and in the air it keeps its momentum exactly. These tests replay the
+// two halves of that story; the figures are read from the robot description, never hard-coded.
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include <gtest/gtest.h>
+#include <ode/ode.h>
+
+#include "physics_test_utils.h"
+#include "tracked_planner/physics/robot_config.h"
+
+namespace tracked_planner::physics {
+namespace {
+
+struct Control {
+  double left, right, seconds;
+};
+
+RobotConfig robot() {
+  return loadRobotConfig(std::string(TP_SOURCE_DIR) + "/config/robot.yaml");
+}
+
+// Mass-weighted position and velocity of all bodies (the robot's centre of mass).
+void centreOfMass(const Simulation& sim, Eigen::Vector3d* position, Eigen::Vector3d* velocity) {
+  double total = 0.0;
+  position->setZero();
+  velocity->setZero();
+  for (dBodyID b : sim.vehicleModel().bodies()) {
+    dMass m;
+    dBodyGetMass(b, &m);
+    const dReal* p = dBodyGetPosition(b);
+    const dReal* v = dBodyGetLinearVel(b);
+    total += m.mass;
+    *position += m.mass * Eigen::Vector3d(p[0], p[1], p[2]);
+    *velocity += m.mass * Eigen::Vector3d(v[0], v[1], v[2]);
+  }
+  *position /= total;
+  *velocity /= total;
+}
+
+// A surface-model plan's opening on builtin:flat (seed 4 of the flat-far scenario at k = 1):
+// a pivot turn, then a hard reversal out of it. Its chain replay tipped onto the front incline
+// (33 degrees), whipped its links at 120 rad/s, opened hinges by 4.9 cm and later left the map.
+TEST(ChainReplay, ReversalOutOfAPivotStaysBounded) {
+  const RobotConfig cfg = robot();
+  Simulation sim(test::world("flat"), cfg.vehicle, ModelType::kChain, cfg.world);
+  sim.placeRobot(0.0, 0.0, 0.0, 0.0);
+  const std::vector<Control> controls = {
+      {0.1759, 0.1752, 1.7}, {0.8381, -0.4099, 0.5}, {-0.5996, -0.2346, 1.4}};
+  const double v_max = cfg.vehicle.track.max_speed;
+  Eigen::Vector3d com0, v;
+  centreOfMass(sim, &com0, &v);
+  double t = 0.0, worst_com_speed = 0.0, worst_body_speed = 0.0, worst_hinge = 0.0;
+  for (const Control& c : controls) {
+    sim.setTrackSpeeds(c.left, c.right);
+    const long steps = std::lround(c.seconds / sim.stepTime());
+    for (long i = 0; i < steps; ++i) {
+      sim.step();
+      t += sim.stepTime();
+      const Health h = sim.health();
+      ASSERT_TRUE(h.stable()) << "t " << t << ": non-finite " << h.non_finite << ", body speed "
+                              << h.max_linear_speed << " m/s, spin " << h.max_angular_speed;
+      Eigen::Vector3d com;
+      centreOfMass(sim, &com, &v);
+      // The robot as a whole never outruns its tracks, and never gets further than they carry it.
+      ASSERT_LT(v.head<2>().norm(), 1.25 * v_max) << "t " << t;
+      ASSERT_LT((com - com0).head<2>().norm(), v_max * t + 0.05) << "t " << t;
+      ASSERT_LT(std::abs(com.z() - com0.z()), 0.1) << "t " << t;
+      // Links may whip (a slack chain), but not fly: a few times the track speed at most.
+      ASSERT_LT(h.max_linear_speed, 4.0 * v_max) << "t " << t;
+      // The loop stays closed: no hinge opens by more than two link pitches.
+      ASSERT_LT(h.max_hinge_error, 0.1) << "t " << t;
+      worst_com_speed = std::max(worst_com_speed, v.head<2>().norm());
+      worst_body_speed = std::max(worst_body_speed, h.max_linear_speed);
+      worst_hinge = std::max(worst_hinge, h.max_hinge_error);
+    }
+  }
+  std::printf(
+      "reversal out of a pivot: robot speed <= %.2f m/s, body speed <= %.2f m/s, hinge "
+      "gap <= %.4f m, final pitch %.1f deg\n",
+      worst_com_speed, worst_body_speed, worst_hinge, sim.health().pitch * 180.0 / M_PI);
+}
+
+// Driving straight off the map's edge: once nothing supports it, the robot falls with exactly
+// gravity and keeps its horizontal velocity, and the planner's "exploding" flag (body speed over
+// HealthLimits::max_linear_speed) only fires after a second and a half of plain free fall.
+TEST(ChainReplay, DrivingOffTheMapEdgeIsAFreeFall) {
+  const RobotConfig cfg = robot();
+  Simulation sim(test::world("flat:ymin=-2,ymax=2"), cfg.vehicle, ModelType::kChain, cfg.world);
+  sim.placeRobot(0.0, 0.0, 0.0, M_PI / 2.0);  // heading +y, towards the edge at y = 2 m
+  sim.setTrackSpeeds(cfg.vehicle.track.max_speed, cfg.vehicle.track.max_speed);
+  const double g = -cfg.world.gravity;
+  const double limit = HealthLimits().max_linear_speed;
+  Eigen::Vector3d com, v, v_left = Eigen::Vector3d::Zero();
+  double t = 0.0, t_left = -1.0, worst_dv = 0.0, worst_dvz = 0.0;
+  while (t < 6.0) {
+    sim.step();
+    t += sim.stepTime();
+    centreOfMass(sim, &com, &v);
+    const Health h = sim.health();
+    ASSERT_FALSE(h.non_finite) << "t " << t;
+    if (t_left < 0.0) {
+      // Airborne once the whole robot is half a metre below the ground it drove on.
+      if (com.z() < -0.5) {
+        t_left = t;
+        v_left = v;
+      }
+      continue;
+    }
+    const double fall = t - t_left;
+    worst_dv = std::max(worst_dv, (v - v_left).head<2>().norm());
+    worst_dvz = std::max(worst_dvz, std::abs(v.z() - (v_left.z() - g * fall)));
+    // Exploding exactly when the fall made something faster than the bound.
+    EXPECT_EQ(h.exploding, h.max_linear_speed > limit) << "t " << t;
+  }
+  ASSERT_GT(t_left, 0.0) << "the robot never left the map";
+  std::printf(
+      "off the edge at t = %.2f s, %.2f m/s across: horizontal velocity change %.2e m/s, "
+      "vertical off free fall by %.2e m/s, z %.1f m after %.1f s\n",
+      t_left, v_left.head<2>().norm(), worst_dv, worst_dvz, com.z(), t - t_left);
+  EXPECT_LT(worst_dv, 1e-6);
+  EXPECT_LT(worst_dvz, 1e-6);
+  EXPECT_TRUE(sim.health().exploding) << "a 6 s drive ending in a fall exceeds the speed bound";
+}
+
+}  // namespace
+}  // namespace tracked_planner::physics
