@@ -1,31 +1,68 @@
 #pragma once
 
 #include <memory>
+#include <string>
 #include <vector>
 
 #include <octomap/OcTree.h>
+#include <Eigen/Geometry>
 
+#include "tracked_planner/physics/health.h"
 #include "tracked_planner/physics/robot_config.h"
+#include "tracked_planner/physics/simulation.h"
 #include "tracked_planner/physics/vehicle_model.h"
+#include "tracked_planner/planning/physics_validity_checker.h"
 #include "tracked_planner/planning/plan_types.h"
 
 namespace tracked_planner::planning {
 
+/// @brief What a re-simulation must keep after every physics step to count as healthy: the
+/// planner's own validity (PhysicsValidityChecker: finite, not exploding, chassis off the
+/// terrain, roll/pitch, on the map) plus bounds on the chain model's constraint errors.
+struct ValidationChecks {
+  ValidityLimits limits;         ///< roll/pitch/chassis contact, as the planner applies them
+  physics::HealthLimits health;  ///< the speed bounds behind "exploding"
+  double map_margin = 0.5;       ///< m the chassis may leave the map's x/y bounds
+  /// Largest link offset from its track plane (m); the chain's planar rows hold about 2 mm.
+  double max_planar_error = 0.01;
+  /// Largest gap between a hinge's two anchors (m): about one link pitch means the chain loop
+  /// is coming apart (the bound the rubble stability test uses).
+  double max_hinge_error = 0.05;
+};
+
+/// @brief The checks the planner applies for `settings` (roll, pitch, chassis contact, margin).
+ValidationChecks validationChecksFor(const PlannerSettings& settings);
+
 /// @brief Outcome of re-simulating a plan's controls.
 struct ValidationResult {
-  bool reached = false;
+  bool reached = false;  ///< healthy all the way and the final contact point within the radius
   double goal_distance_m = 0.0;
   std::vector<Eigen::Isometry3d> trajectory;  ///< chassis poses every `sample_period`
   Eigen::Vector3d final_contact = Eigen::Vector3d::Zero();
+  /// Why the re-simulation stopped early ("" when every step was healthy), e.g. "the robot
+  /// left the map". The trajectory then ends at the first unhealthy step.
+  std::string failure;
+  double failure_time_s = 0.0;  ///< s after the start of the controls when it stopped
 };
 
 /// @brief Re-simulates `path`'s controls from `start` in a fresh world (open loop), as the
 /// robot would execute them, and checks the final ground contact point is within `radius` of
-/// `goal`.
+/// `goal`. The simulation's health is checked after every physics step against `checks`; the
+/// first unhealthy step ends the re-simulation and the plan is not reached.
 ValidationResult validatePlan(std::shared_ptr<const octomap::OcTree> map,
                               const physics::RobotConfig& robot, physics::ModelType model,
                               const Eigen::Vector4d& start, const std::vector<PathPoint>& path,
-                              const Eigen::Vector3d& goal, double radius, double sample_period);
+                              const Eigen::Vector3d& goal, double radius, double sample_period,
+                              const ValidationChecks& checks = ValidationChecks());
+
+/// @brief Why the simulation's current state is unhealthy under `checks` ("" if healthy);
+/// `bounds` is the chassis box (chassisBounds()).
+std::string unhealthyReason(const physics::Simulation& sim, const ValidationChecks& checks,
+                            const Eigen::AlignedBox3d& bounds);
+
+/// @brief The chassis position box of a map: its x/y extent plus `margin`, 1 m below and 2 m
+/// above (the planner's state bounds).
+Eigen::AlignedBox3d chassisBounds(const octomap::OcTree& map, double margin);
 
 /// @brief The ground contact point under a chassis pose.
 Eigen::Vector3d contactPointOf(const Eigen::Isometry3d& chassis, double ground_offset);

@@ -1,8 +1,8 @@
 #include "tracked_planner/planning/plan_validation.h"
 
+#include <algorithm>
 #include <cmath>
-
-#include "tracked_planner/physics/simulation.h"
+#include <sstream>
 
 namespace tracked_planner::planning {
 
@@ -10,27 +10,87 @@ Eigen::Vector3d contactPointOf(const Eigen::Isometry3d& chassis, double ground_o
   return chassis * Eigen::Vector3d(0.0, 0.0, -ground_offset);
 }
 
+Eigen::AlignedBox3d chassisBounds(const octomap::OcTree& map, double margin) {
+  double x0, y0, z0, x1, y1, z1;
+  map.getMetricMin(x0, y0, z0);
+  map.getMetricMax(x1, y1, z1);
+  return Eigen::AlignedBox3d(Eigen::Vector3d(x0 - margin, y0 - margin, z0 - 1.0),
+                             Eigen::Vector3d(x1 + margin, y1 + margin, z1 + 2.0));
+}
+
+ValidationChecks validationChecksFor(const PlannerSettings& settings) {
+  ValidationChecks checks;
+  checks.limits.max_roll = settings.max_roll_deg * M_PI / 180.0;
+  checks.limits.max_pitch = settings.max_pitch_deg * M_PI / 180.0;
+  checks.limits.reject_chassis_contact = settings.reject_chassis_contact;
+  checks.map_margin = settings.map_margin;
+  return checks;
+}
+
+std::string unhealthyReason(const physics::Simulation& sim, const ValidationChecks& checks,
+                            const Eigen::AlignedBox3d& bounds) {
+  // The same order and words as PhysicsValidityChecker::whyInvalid, then the constraint errors
+  // the planner does not check (a surface model has none).
+  const physics::Health h = sim.health(checks.health);
+  std::ostringstream why;
+  if (h.non_finite) return "the simulation produced a non-finite state";
+  if (h.exploding) {
+    why << "the simulation exploded (body speed " << h.max_linear_speed << " m/s, spin "
+        << h.max_angular_speed << " rad/s over the physical bound)";
+    return why.str();
+  }
+  if (checks.limits.reject_chassis_contact && h.chassis_contact) {
+    return "the chassis touches the terrain";
+  }
+  if (std::abs(h.roll) > checks.limits.max_roll) return "the robot rolls over the limit";
+  if (std::abs(h.pitch) > checks.limits.max_pitch) return "the robot pitches over the limit";
+  if (!bounds.contains(sim.chassisPose().translation())) return "the robot left the map";
+  if (h.max_planar_error > checks.max_planar_error) {
+    why << "a track link is " << h.max_planar_error << " m off its track plane (bound "
+        << checks.max_planar_error << " m)";
+    return why.str();
+  }
+  if (h.max_hinge_error > checks.max_hinge_error) {
+    why << "a chain hinge opened by " << h.max_hinge_error << " m (bound " << checks.max_hinge_error
+        << " m)";
+    return why.str();
+  }
+  return "";
+}
+
 ValidationResult validatePlan(std::shared_ptr<const octomap::OcTree> map,
                               const physics::RobotConfig& robot, physics::ModelType model,
                               const Eigen::Vector4d& start, const std::vector<PathPoint>& path,
-                              const Eigen::Vector3d& goal, double radius, double sample_period) {
+                              const Eigen::Vector3d& goal, double radius, double sample_period,
+                              const ValidationChecks& checks) {
+  const Eigen::AlignedBox3d bounds = chassisBounds(*map, checks.map_margin);
   physics::Simulation sim(std::move(map), robot.vehicle, model, robot.world);
   sim.placeRobot(start[0], start[1], start[2], start[3]);
+  const double t0 = sim.time();
   ValidationResult result;
   result.trajectory.push_back(sim.chassisPose());
   const long per_sample = std::max(1L, std::lround(sample_period / sim.stepTime()));
   for (const PathPoint& p : path) {
-    if (p.duration <= 0.0) continue;
+    if (p.duration <= 0.0 || !result.failure.empty()) continue;
     sim.setTrackSpeeds(p.left, p.right);
     const long steps = std::lround(p.duration / sim.stepTime());
     for (long i = 1; i <= steps; ++i) {
       sim.step();
+      // Checked after every step, as the planner's propagator does: a blown-up or fallen robot
+      // is never simulated further (a NaN state would only get worse, and ODE aborts on some).
+      result.failure = unhealthyReason(sim, checks, bounds);
+      if (!result.failure.empty()) {
+        result.failure_time_s = sim.time() - t0;
+        result.trajectory.push_back(sim.chassisPose());
+        break;
+      }
       if (i % per_sample == 0 || i == steps) result.trajectory.push_back(sim.chassisPose());
     }
   }
   result.final_contact = contactPointOf(sim.chassisPose(), robot.vehicle.groundOffset());
   result.goal_distance_m = (result.final_contact - goal).norm();
-  result.reached = std::isfinite(result.goal_distance_m) && result.goal_distance_m <= radius;
+  result.reached = result.failure.empty() && std::isfinite(result.goal_distance_m) &&
+                   result.goal_distance_m <= radius;
   return result;
 }
 

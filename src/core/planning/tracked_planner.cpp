@@ -37,15 +37,6 @@ double secondsSince(Clock::time_point t0) {
   return std::chrono::duration<double>(Clock::now() - t0).count();
 }
 
-// Chassis position bounds: the map's x/y extent plus a margin, generous in z.
-Eigen::AlignedBox3d chassisBounds(const octomap::OcTree& map, double margin) {
-  double x0, y0, z0, x1, y1, z1;
-  map.getMetricMin(x0, y0, z0);
-  map.getMetricMax(x1, y1, z1);
-  return Eigen::AlignedBox3d(Eigen::Vector3d(x0 - margin, y0 - margin, z0 - 1.0),
-                             Eigen::Vector3d(x1 + margin, y1 + margin, z1 + 2.0));
-}
-
 void requireFinite(const Eigen::VectorXd& v, Status status, const std::string& what) {
   if (!v.allFinite()) throw Error(status, what + " is not finite");
 }
@@ -242,6 +233,7 @@ PlanResult TrackedPlanner::planOrThrow(const PlanRequest& request, const PlanCal
   // --- Result ---
   const bool exact = status == ob::PlannerStatus::EXACT_SOLUTION;
   const bool approximate = status == ob::PlannerStatus::APPROXIMATE_SOLUTION;
+  std::string validation_failure;
   if (exact || approximate) {
     const auto& path = *pdef->getSolutionPath()->as<oc::PathControl>();
     double t = 0.0;
@@ -259,12 +251,18 @@ PlanResult TrackedPlanner::planOrThrow(const PlanRequest& request, const PlanCal
       result.path.push_back(p);
     }
     result.goal_distance_m = goal->distanceGoal(path.getState(path.getStateCount() - 1));
-    const ValidationResult v = validatePlan(map_, robot_, s.model, request.start, result.path,
-                                            heuristic->goal(), s.goal_radius, s.propagation_step);
+    const ValidationResult v =
+        validatePlan(map_, robot_, s.model, request.start, result.path, heuristic->goal(),
+                     s.goal_radius, s.propagation_step, validationChecksFor(s));
     // The goal's own measure (heading included) on the re-simulation's final pose; it is below
-    // the radius only when the position is within it and the heading within its tolerance.
+    // the radius only when the position is within it and the heading within its tolerance. A
+    // re-simulation that turned unhealthy on the way never validates, wherever it ended.
     result.validation_goal_distance_m = goal->distanceOf(v.trajectory.back());
-    result.validated = result.validation_goal_distance_m <= s.goal_radius;
+    result.validated = v.failure.empty() && result.validation_goal_distance_m <= s.goal_radius;
+    validation_failure = v.failure.empty()
+                             ? std::string()
+                             : "re-simulation stopped at t = " + std::to_string(v.failure_time_s) +
+                                   " s: " + v.failure;
     result.trajectory = v.trajectory;
   }
   const std::string why_stopped = describe(stop.reason());
@@ -279,7 +277,9 @@ PlanResult TrackedPlanner::planOrThrow(const PlanRequest& request, const PlanCal
     result.status = Status::kTimeout;
     result.message = why_stopped + " without a solution";
   }
-  if ((exact || approximate) && !result.validated) {
+  if (!validation_failure.empty()) {
+    result.message += "; not validated: " + validation_failure;
+  } else if ((exact || approximate) && !result.validated) {
     result.message += "; re-simulation ends " + std::to_string(result.validation_goal_distance_m) +
                       " m from the goal";
   }
