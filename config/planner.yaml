@@ -17,4 +17,5 @@ planner:
   reject_chassis_contact: true
   map_margin: 0.5            # m the chassis may leave the map's x/y bounds
   max_tree_states: 200000
+  stop_at_first_solution: true  # false: SST keeps improving its path until time_limit
   planner_params: {}         # OMPL parameters by name, e.g. {goal_bias: "0.1"}

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <atomic>
 #include <optional>
 
 #include <ompl/base/goals/GoalRegion.h>
@@ -31,11 +32,21 @@ class ContactGoal : public ompl::base::GoalRegion {
   /// @brief The same measure for a chassis pose (e.g. the end of a re-simulation).
   double distanceOf(const Eigen::Isometry3d& chassis) const;
 
+  /// @brief GoalRegion's test, remembering whether any state satisfied it (thread-safe).
+  bool isSatisfied(const ompl::base::State* state, double* distance) const override;
+  /// @brief As above, without the distance.
+  bool isSatisfied(const ompl::base::State* state) const override;
+  /// @brief Whether isSatisfied() has been true for some state: planners test exactly the
+  /// motions they add to their tree, so this is "the tree holds an exact solution" (what
+  /// ompl::base::exactSolnPlannerTerminationCondition learns only after solve() returns).
+  bool reached() const { return reached_.load(); }
+
  private:
   const PhysicsStateSpace* space_;
   Eigen::Vector3d goal_;
   std::optional<double> yaw_;
   double yaw_tolerance_;
+  mutable std::atomic<bool> reached_{false};
 };
 
 }  // namespace tracked_planner::planning

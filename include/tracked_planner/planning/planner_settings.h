@@ -27,6 +27,10 @@ struct PlannerSettings {
   bool reject_chassis_contact = true;    ///< chassis touching the terrain invalidates a state
   double map_margin = 0.5;               ///< m the chassis may leave the map's x/y bounds
   std::size_t max_tree_states = 200000;  ///< stop growing the tree past this many states
+  /// Return the first exact solution at once. SST otherwise keeps improving its path until
+  /// the time limit (KPIECE1, RRT, EST and PDST stop at their first one anyway); a rescue
+  /// robot wants a plan now, so set false only to let SST optimise.
+  bool stop_at_first_solution = true;
   /// OMPL planner parameters by name (e.g. goal_bias), applied through the planner's
   /// ParamSet; unknown names are rejected.
   std::map<std::string, std::string> planner_params;

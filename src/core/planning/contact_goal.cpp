@@ -38,4 +38,14 @@ double ContactGoal::distanceGoal(const ompl::base::State* state) const {
   return distanceOf(space_->chassisPose(state));
 }
 
+bool ContactGoal::isSatisfied(const ompl::base::State* state, double* distance) const {
+  const bool satisfied = ompl::base::GoalRegion::isSatisfied(state, distance);
+  if (satisfied) reached_.store(true);
+  return satisfied;
+}
+
+bool ContactGoal::isSatisfied(const ompl::base::State* state) const {
+  return isSatisfied(state, nullptr);
+}
+
 }  // namespace tracked_planner::planning

@@ -94,6 +94,8 @@ PlannerSettings loadPlannerSettings(const std::string& path) {
         s.map_margin = v.as<double>();
       else if (key == "max_tree_states")
         s.max_tree_states = v.as<std::size_t>();
+      else if (key == "stop_at_first_solution")
+        s.stop_at_first_solution = v.as<bool>();
       else if (key == "planner_params") {
         for (const auto& p : v)
           s.planner_params[p.first.as<std::string>()] = p.second.as<std::string>();

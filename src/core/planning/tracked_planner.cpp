@@ -202,6 +202,8 @@ PlanResult TrackedPlanner::planOrThrow(const PlanRequest& request, const PlanCal
       callbacks.progress({secondsSince(t0), stats->expansions.load(), propagator->propagations(),
                           stats->best_h.load()});
     }
+    // A first exact solution ends the search when asked (SST would otherwise optimise on).
+    if (s.stop_at_first_solution && goal->reached()) return true;
     return stop.check();
   });
   // A first report at the start of the search (feedback at once, and a time origin for
