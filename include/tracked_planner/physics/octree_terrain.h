@@ -31,7 +31,8 @@ class OctreeTerrain {
   /// @brief Counters for the benchmark.
   struct Stats {
     std::uint64_t queries = 0;
-    std::uint64_t leaves_tested = 0;
+    std::uint64_t leaves_visited = 0;  ///< Occupied leaves in the query boxes.
+    std::uint64_t leaves_tested = 0;   ///< Of those, handed to ODE's collider (not separated).
     std::uint64_t contacts = 0;
   };
 
@@ -55,14 +56,37 @@ class OctreeTerrain {
   void setNormalMode(NormalMode mode) { normal_mode_ = mode; }
   /// @brief Maximum contacts kept per collide() call.
   void setMaxContacts(int max_contacts) { max_contacts_ = max_contacts; }
+  /// @brief Query shortcuts (default on): a separating-axis pre-test skips leaves that cannot
+  /// touch the geom, and each geom's leaf list is reused while its AABB covers the same leaf
+  /// keys. Both leave every contact bitwise unchanged; off is the plain loop (tests, bench).
+  void setQueryShortcuts(bool on) { shortcuts_ = on; }
   /// @brief Query counters since construction.
   const Stats& stats() const { return stats_; }
   /// @brief Outward surface normal of the leaf at `centre` with edge `size` (zero if undefined).
   Eigen::Vector3d surfaceNormal(const Eigen::Vector3d& centre, double size, unsigned depth);
 
  private:
+  /// One occupied leaf of a query box; `normal` points into normal_cache_ once looked up.
+  struct Leaf {
+    Eigen::Vector3d centre;
+    double size;
+    unsigned depth;
+    const Eigen::Vector3d* normal;
+  };
+  /// The occupied leaves between two keys (inclusive), in the tree iterator's order.
+  struct LeafRange {
+    octomap::OcTreeKey lo, hi;
+    bool filled = false;
+    std::vector<Leaf> leaves;
+  };
+
   /// Keys of the leaves `aabb` (ODE layout) can touch, clipped to the map; false if none.
   bool queryKeys(const dReal aabb[6], octomap::OcTreeKey* lo, octomap::OcTreeKey* hi) const;
+  /// The leaves in [lo, hi] for `geom`: its cached list if the keys are unchanged.
+  std::vector<Leaf>& leavesIn(dGeomID geom, const octomap::OcTreeKey& lo,
+                              const octomap::OcTreeKey& hi);
+  /// The cached surface normal of a leaf (computed on first use; the reference stays valid).
+  const Eigen::Vector3d& cachedNormal(const Eigen::Vector3d& centre, double size, unsigned depth);
 
   std::shared_ptr<const octomap::OcTree> tree_;
   bool has_leaves_ = false;
@@ -75,6 +99,11 @@ class OctreeTerrain {
   Stats stats_;
   std::unordered_map<std::uint64_t, Eigen::Vector3d>
       normal_cache_;  // exact: results must not depend on it
+  bool shortcuts_ = true;
+  // Per robot geom: the leaves of its last query box. The tree is const, so a list depends
+  // only on its keys and is exact whenever they match (after a restore too).
+  std::unordered_map<dGeomID, LeafRange> leaf_cache_;
+  LeafRange scratch_range_;  // the list when shortcuts are off
   std::vector<dContactGeom> buffer_;
   std::vector<dContactGeom> kept_;  // contact reduction scratch (no allocation per call)
   std::vector<char> taken_;

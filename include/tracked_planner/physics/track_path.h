@@ -46,6 +46,12 @@ class TrackPath {
     double sweep = 0.0;                           ///< Arc sweep (rad, positive).
     double s0 = 0.0;                              ///< Arc length at the piece start.
     double len = 0.0;
+    // Precomputed for nearest() (no trigonometry per query): segment direction, or the arc's
+    // outward normals at its start and end, its bisector and the cosine of half its sweep.
+    Eigen::Vector2d u0 = Eigen::Vector2d::Zero();
+    Eigen::Vector2d u1 = Eigen::Vector2d::Zero();
+    Eigen::Vector2d mid = Eigen::Vector2d::Zero();
+    double cos_half = 1.0;
   };
   Sample samplePiece(const Piece& piece, double ds) const;
 

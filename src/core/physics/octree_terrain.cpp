@@ -76,6 +76,69 @@ int terrainClass() {
   return cls;
 }
 
+// The robot geom as far as the separation pre-test needs it: centre, unit axes, extents.
+struct ShapeBound {
+  enum Kind { kOther, kBox, kCylinder } kind = kOther;
+  Eigen::Vector3d centre = Eigen::Vector3d::Zero();
+  Eigen::Vector3d axis[3];           // box: its three axes; cylinder: axis[2] is the axis
+  double half[3] = {0.0, 0.0, 0.0};  // box: half lengths; cylinder: radius, -, half length
+};
+
+ShapeBound shapeBound(dGeomID geom) {
+  ShapeBound s;
+  const int cls = dGeomGetClass(geom);
+  if (cls != dBoxClass && cls != dCylinderClass) return s;
+  const dReal* p = dGeomGetPosition(geom);
+  const dReal* r = dGeomGetRotation(geom);
+  s.centre = Eigen::Vector3d(p[0], p[1], p[2]);
+  for (int k = 0; k < 3; ++k)
+    s.axis[k] = Eigen::Vector3d(r[k], r[4 + k], r[8 + k]);
+  if (cls == dBoxClass) {
+    dVector3 l;
+    dGeomBoxGetLengths(geom, l);
+    for (int k = 0; k < 3; ++k)
+      s.half[k] = 0.5 * l[k];
+    s.kind = ShapeBound::kBox;
+  } else {
+    dReal radius = 0.0, length = 0.0;
+    dGeomCylinderGetParams(geom, &radius, &length);
+    s.half[0] = radius;
+    s.half[2] = 0.5 * length;
+    s.kind = ShapeBound::kCylinder;
+  }
+  return s;
+}
+
+// Half extent of an axis-aligned cube of half size h along unit direction u.
+double cubeSupport(const Eigen::Vector3d& u, double h) {
+  return h * (std::abs(u.x()) + std::abs(u.y()) + std::abs(u.z()));
+}
+
+// True if some separating axis proves that the cube (centre c, half size h) and the shape are
+// apart by more than a small margin: ODE's collider would then find no contact, so skipping it
+// changes nothing (only exact separating axes are used: the shape's own axes and, for a
+// cylinder, the radial direction towards the cube). The leaf iterator already bounds the world
+// axes by the shape's AABB.
+bool separated(const ShapeBound& s, const Eigen::Vector3d& c, double h) {
+  constexpr double kMargin = 1e-6;  // touching within rounding still goes to ODE
+  const Eigen::Vector3d d = c - s.centre;
+  if (s.kind == ShapeBound::kBox) {
+    for (int k = 0; k < 3; ++k) {
+      if (std::abs(d.dot(s.axis[k])) > s.half[k] + cubeSupport(s.axis[k], h) + kMargin) return true;
+    }
+    return false;
+  }
+  if (s.kind == ShapeBound::kCylinder) {
+    const Eigen::Vector3d& a = s.axis[2];
+    const double along = d.dot(a);
+    if (std::abs(along) > s.half[2] + cubeSupport(a, h) + kMargin) return true;
+    const Eigen::Vector3d radial = d - along * a;
+    const double dist = radial.norm();
+    if (dist > 1e-12 && dist > s.half[0] + cubeSupport(radial / dist, h) + kMargin) return true;
+  }
+  return false;
+}
+
 bool alignedWithAny(const Eigen::Vector3d& n, const Eigen::Vector3d axes[3]) {
   for (int k = 0; k < 3; ++k) {
     if (std::abs(n.dot(axes[k])) > 0.9999) return true;
@@ -150,6 +213,11 @@ bool OctreeTerrain::occupied(const Eigen::Vector3d& p) const {
 
 Eigen::Vector3d OctreeTerrain::surfaceNormal(const Eigen::Vector3d& centre, double size,
                                              unsigned depth) {
+  return cachedNormal(centre, size, depth);
+}
+
+const Eigen::Vector3d& OctreeTerrain::cachedNormal(const Eigen::Vector3d& centre, double size,
+                                                   unsigned depth) {
   const octomap::OcTreeKey key = tree_->coordToKey(centre.x(), centre.y(), centre.z());
   const std::uint64_t id =
       static_cast<std::uint64_t>(key[0]) | (static_cast<std::uint64_t>(key[1]) << 16) |
@@ -169,8 +237,32 @@ Eigen::Vector3d OctreeTerrain::surfaceNormal(const Eigen::Vector3d& centre, doub
   }
   const double len = n.norm();
   n = len > 1e-6 ? Eigen::Vector3d(n / len) : Eigen::Vector3d::Zero();
-  normal_cache_.emplace(id, n);
-  return n;
+  // unordered_map never moves its elements: the reference outlives rehashing.
+  return normal_cache_.emplace(id, n).first->second;
+}
+
+std::vector<OctreeTerrain::Leaf>& OctreeTerrain::leavesIn(dGeomID geom,
+                                                          const octomap::OcTreeKey& lo,
+                                                          const octomap::OcTreeKey& hi) {
+  LeafRange& range = shortcuts_ ? leaf_cache_[geom] : scratch_range_;
+  if (shortcuts_ && range.filled && range.lo == lo && range.hi == hi) return range.leaves;
+  range.lo = lo;
+  range.hi = hi;
+  range.filled = true;
+  range.leaves.clear();
+  for (auto it = tree_->begin_leafs_bbx(lo, hi), end = tree_->end_leafs_bbx(); it != end; ++it) {
+    if (!tree_->isNodeOccupied(*it)) continue;
+    // The centre in double straight from the key: through octomap's float point3d, GCC 12
+    // kept the float rounding for some coordinates and dropped it for others depending on
+    // inlining, so the contacts changed with unrelated edits.
+    const octomap::OcTreeKey& key = it.getKey();
+    const unsigned depth = it.getDepth();
+    range.leaves.push_back(
+        {Eigen::Vector3d(tree_->keyToCoord(key[0], depth), tree_->keyToCoord(key[1], depth),
+                         tree_->keyToCoord(key[2], depth)),
+         it.getSize(), depth, nullptr});
+  }
+  return range.leaves;
 }
 
 int OctreeTerrain::collide(dGeomID other, int max_contacts, dContactGeom* contacts, int skip) {
@@ -192,18 +284,22 @@ int OctreeTerrain::collide(dGeomID other, int max_contacts, dContactGeom* contac
   buffer_.clear();
   octomap::OcTreeKey lo, hi;
   if (!queryKeys(aabb, &lo, &hi)) return 0;
-  for (auto it = tree_->begin_leafs_bbx(lo, hi), end = tree_->end_leafs_bbx(); it != end; ++it) {
-    if (!tree_->isNodeOccupied(*it)) continue;
+  const ShapeBound bound = shortcuts_ ? shapeBound(other) : ShapeBound();
+  for (Leaf& leaf : leavesIn(other, lo, hi)) {
+    ++stats_.leaves_visited;
+    const double size = leaf.size;
+    const Eigen::Vector3d& c = leaf.centre;
+    // Most leaves in a rotated geom's AABB miss the geom; ODE's cylinder-box test alone was a
+    // quarter of a surface-model step.
+    if (separated(bound, c, 0.5 * size)) continue;
     ++stats_.leaves_tested;
-    const double size = it.getSize();
-    const octomap::point3d c = it.getCoordinate();
     dGeomBoxSetLengths(scratch_, size, size, size);
     dGeomSetPosition(scratch_, c.x(), c.y(), c.z());
     dContactGeom tmp[4];
     const int n = dCollide(scratch_, other, 4, tmp, sizeof(dContactGeom));
     if (n <= 0) continue;
-    const Eigen::Vector3d surface =
-        surfaceNormal(Eigen::Vector3d(c.x(), c.y(), c.z()), size, it.getDepth());
+    if (!leaf.normal) leaf.normal = &cachedNormal(c, size, leaf.depth);
+    const Eigen::Vector3d& surface = *leaf.normal;
     for (int i = 0; i < n; ++i) {
       dContactGeom g = tmp[i];
       // ODE's normal points into the first geom (the leaf); its outward face normal is -normal.

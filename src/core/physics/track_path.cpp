@@ -69,6 +69,7 @@ TrackPath::TrackPath(const std::vector<Eigen::Vector2d>& centres, double radius)
     line.b = c1 + radius * outward[i];
     line.s0 = s;
     line.len = (line.b - line.a).norm();
+    line.u0 = (line.b - line.a).normalized();
     s += line.len;
     pieces_.push_back(line);
     Piece arc;
@@ -79,6 +80,11 @@ TrackPath::TrackPath(const std::vector<Eigen::Vector2d>& centres, double radius)
     arc.sweep = wrapPositive(std::atan2(o1.y(), o1.x()) - arc.angle0);
     arc.s0 = s;
     arc.len = radius * arc.sweep;
+    arc.u0 = outward[i];
+    arc.u1 = o1;
+    const double half = arc.angle0 + 0.5 * arc.sweep;
+    arc.mid = Eigen::Vector2d(std::cos(half), std::sin(half));
+    arc.cos_half = std::cos(0.5 * arc.sweep);
     s += arc.len;
     pieces_.push_back(arc);
   }
@@ -110,24 +116,32 @@ TrackPath::Sample TrackPath::at(double s) const {
 }
 
 TrackPath::Sample TrackPath::nearest(const Eigen::Vector2d& p) const {
+  // Called for every belt contact of the surface model each step: the arcs are tested with
+  // their precomputed end normals and bisector instead of atan2/cos/sin (which were 6 % of a
+  // surface step).
   Sample best;
   double best_d = std::numeric_limits<double>::infinity();
   for (const Piece& piece : pieces_) {
-    double ds = 0.0;
+    Sample s;
     if (piece.arc) {
       const Eigen::Vector2d r = p - piece.a;
-      const double rel = wrapPositive(std::atan2(r.y(), r.x()) - piece.angle0);
-      if (rel <= piece.sweep) {
-        ds = rel * radius_;
+      const double len = r.norm();
+      if (len > 1e-12 && r.dot(piece.mid) >= len * piece.cos_half) {
+        s.outward = r / len;  // inside the sweep: the radial projection
       } else {
-        ds = (rel - piece.sweep < kTwoPi - rel) ? piece.len : 0.0;
+        // Outside: the nearer end (by angle, i.e. the larger cosine).
+        s.outward = r.dot(piece.u1) > r.dot(piece.u0) ? piece.u1 : piece.u0;
       }
+      s.point = piece.a + radius_ * s.outward;
+      s.tangent = Eigen::Vector2d(-s.outward.y(), s.outward.x());
     } else {
       const Eigen::Vector2d d = piece.b - piece.a;
-      ds =
+      const double ds =
           std::clamp((p - piece.a).dot(d) / std::max(d.squaredNorm(), 1e-18), 0.0, 1.0) * piece.len;
+      s.tangent = piece.u0;
+      s.outward = Eigen::Vector2d(s.tangent.y(), -s.tangent.x());
+      s.point = piece.a + ds * s.tangent;
     }
-    const Sample s = samplePiece(piece, ds);
     const double dist = (s.point - p).squaredNorm();
     if (dist < best_d) {
       best_d = dist;

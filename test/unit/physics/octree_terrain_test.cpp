@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <limits>
+#include <random>
 #include <vector>
 
 #include "physics_test_utils.h"
@@ -51,6 +52,48 @@ TEST(OctreeTerrain, GeomsOutsideTheKeyRangeOrNotFiniteTouchNothing) {
   // A box huge enough to span the whole key range still collides only with the map's leaves.
   dGeomBoxSetLengths(probe.geom, 4000.0, 4000.0, 0.1);
   EXPECT_GT(collideAt(terrain, probe.geom, 0.0, 0.0, 0.03), 0);
+}
+
+// The separating-axis pre-test and the per-geom leaf cache must not change a single contact:
+// random boxes and cylinders, at random poses over rubble and moved in small steps (the cache
+// hits), give bitwise the same contacts as the plain loop.
+TEST(OctreeTerrain, QueryShortcutsLeaveContactsBitwiseUnchanged) {
+  ensureOdeThread();
+  const auto map = test::world("rubble");
+  OctreeTerrain fast(map, nullptr), plain(map, nullptr);
+  plain.setQueryShortcuts(false);
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> x(1.5, 5.0), y(-2.0, 2.0), z(-0.02, 0.25), unit(-1, 1),
+      len(0.02, 0.4);
+  std::vector<dContactGeom> a(64), b(64);
+  int touching = 0;
+  for (int shape = 0; shape < 200; ++shape) {
+    dGeomID g = shape % 2 ? dCreateCylinder(nullptr, 0.5 * len(rng), len(rng))
+                          : dCreateBox(nullptr, len(rng), len(rng), len(rng));
+    dQuaternion q = {unit(rng), unit(rng), unit(rng), unit(rng)};
+    dNormalize4(q);
+    dGeomSetQuaternion(g, q);
+    Eigen::Vector3d p(x(rng), y(rng), z(rng));
+    for (int move = 0; move < 10; ++move) {
+      dGeomSetPosition(g, p.x(), p.y(), p.z());
+      const int na = fast.collide(g, 64, a.data(), sizeof(dContactGeom));
+      const int nb = plain.collide(g, 64, b.data(), sizeof(dContactGeom));
+      ASSERT_EQ(na, nb) << "shape " << shape << " move " << move;
+      for (int i = 0; i < na; ++i) {
+        for (int k = 0; k < 3; ++k) {
+          EXPECT_EQ(a[i].pos[k], b[i].pos[k]);
+          EXPECT_EQ(a[i].normal[k], b[i].normal[k]);
+        }
+        EXPECT_EQ(a[i].depth, b[i].depth);
+      }
+      touching += na > 0;
+      p += 0.004 * Eigen::Vector3d(unit(rng), unit(rng), unit(rng));
+    }
+    dGeomDestroy(g);
+  }
+  // The poses must exercise contacts, and the pre-test must actually skip leaves.
+  EXPECT_GT(touching, 300);
+  EXPECT_LT(fast.stats().leaves_tested, plain.stats().leaves_tested);
 }
 
 }  // namespace
