@@ -22,6 +22,12 @@ class SurfaceTrackModel : public VehicleModel {
  private:
   TrackPath path_;
   std::vector<dGeomID> belt_geoms_[2];
+  /// One belt contact standing for `copies` coincident ones.
+  struct MergedContact {
+    dContactGeom geom;
+    int copies;
+  };
+  std::vector<MergedContact> merged_;  // this step's contacts of one belt (scratch)
 };
 
 }  // namespace tracked_planner::physics

@@ -1,5 +1,6 @@
 #include "tracked_planner/physics/surface_track_model.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace tracked_planner::physics {
@@ -18,6 +19,10 @@ double beltMass(const VehicleParams& p) {
     mass += w.mass;
   return mass;
 }
+
+// Two belt contacts closer than this with normals within ~8 degrees are one contact.
+constexpr double kMergeDistance = 0.002;
+constexpr double kMergeCos = 0.99;
 
 }  // namespace
 
@@ -75,26 +80,57 @@ void SurfaceTrackModel::prepareStep() {
   addTerrainContacts(chassis_hits, chassis_, ws.chassis_terrain, nullptr);
   wheel_contact_ = false;
   for (int side = 0; side < 2; ++side) {
-    const Eigen::Matrix3d r = bodyRotation(frame_[side]);
-    const Eigen::Vector3d origin = bodyPosition(frame_[side]);
+    // The belt is a union of overlapping geoms and a voxel edge is shared by two leaves, so
+    // the same belt point often comes back twice (the box and the cylinder of one corner, or
+    // two leaves). Coincident copies are merged into one contact standing for all of them:
+    // k parallel rows with compliance c (soft CFM, slip) act as one row with c / k (the
+    // friction bound mu * N adds up the same), so the solve is unchanged while the sweeps
+    // have fewer rows (on flat ground a third of the belt contacts were copies).
+    merged_.clear();
     for (dGeomID g : belt_geoms_[side]) {
       const int n = terrainContacts(g);
       for (int i = 0; i < n; ++i) {
         const dContactGeom& c = contact_buffer_[i];
-        const Eigen::Vector3d local =
-            r.transpose() * (Eigen::Vector3d(c.pos[0], c.pos[1], c.pos[2]) - origin);
-        const TrackPath::Sample s = path_.nearest(Eigen::Vector2d(local.x(), local.z()));
-        // No slip of the belt: the body moves along the loop tangent at the track speed there.
-        const Eigen::Vector3d tangent = r * Eigen::Vector3d(s.tangent.x(), 0.0, s.tangent.y());
-        const Eigen::Vector3d normal(c.normal[0], c.normal[1], c.normal[2]);
-        Eigen::Vector3d t = tangent - tangent.dot(normal) * normal;
-        const double len = t.norm();
-        if (len > 1e-3) {
-          t /= len;
-          world_.addContact(c, frame_[side], nullptr, belt, &t, setpoint_[side] * tangent.dot(t));
-        } else {
-          world_.addContact(c, frame_[side], nullptr, belt);
+        MergedContact* same = nullptr;
+        for (MergedContact& k : merged_) {
+          const double d2 = (c.pos[0] - k.geom.pos[0]) * (c.pos[0] - k.geom.pos[0]) +
+                            (c.pos[1] - k.geom.pos[1]) * (c.pos[1] - k.geom.pos[1]) +
+                            (c.pos[2] - k.geom.pos[2]) * (c.pos[2] - k.geom.pos[2]);
+          const double agree = c.normal[0] * k.geom.normal[0] + c.normal[1] * k.geom.normal[1] +
+                               c.normal[2] * k.geom.normal[2];
+          if (d2 < kMergeDistance * kMergeDistance && agree > kMergeCos) {
+            same = &k;
+            break;
+          }
         }
+        if (same) {
+          same->geom.depth = std::max(same->geom.depth, c.depth);
+          ++same->copies;
+        } else {
+          merged_.push_back({c, 1});
+        }
+      }
+    }
+    const Eigen::Matrix3d r = bodyRotation(frame_[side]);
+    const Eigen::Vector3d origin = bodyPosition(frame_[side]);
+    for (const MergedContact& m : merged_) {
+      const dContactGeom& c = m.geom;
+      ContactMaterial material = belt;
+      material.soft_cfm /= m.copies;
+      material.slip1 /= m.copies;
+      const Eigen::Vector3d local =
+          r.transpose() * (Eigen::Vector3d(c.pos[0], c.pos[1], c.pos[2]) - origin);
+      const TrackPath::Sample s = path_.nearest(Eigen::Vector2d(local.x(), local.z()));
+      // No slip of the belt: the body moves along the loop tangent at the track speed there.
+      const Eigen::Vector3d tangent = r * Eigen::Vector3d(s.tangent.x(), 0.0, s.tangent.y());
+      const Eigen::Vector3d normal(c.normal[0], c.normal[1], c.normal[2]);
+      Eigen::Vector3d t = tangent - tangent.dot(normal) * normal;
+      const double len = t.norm();
+      if (len > 1e-3) {
+        t /= len;
+        world_.addContact(c, frame_[side], nullptr, material, &t, setpoint_[side] * tangent.dot(t));
+      } else {
+        world_.addContact(c, frame_[side], nullptr, material);
       }
     }
   }
