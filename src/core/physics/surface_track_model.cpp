@@ -30,13 +30,17 @@ SurfaceTrackModel::SurfaceTrackModel(OdeWorld& world, OctreeTerrain& terrain,
                                      const VehicleParams& params)
     : VehicleModel(world, terrain, params), path_(pathOf(params)) {
   const VehicleParams& p = params_;
-  buildChassisAndFrames(beltMass(p), false);
+  // The belts are rigid with the chassis: their geoms sit on the chassis body itself. Two belt
+  // bodies held by fixed joints were the same rigid body to within the solver's residual, and
+  // their 12 joint rows were a quarter of the rows swept every step.
+  buildChassisAndFrames(beltMass(p), true);
   // Outer belt surface: pitch line plus half a plate plus the grousers.
   const double outer = p.pitchRadius() + 0.5 * p.track.element_thickness + p.track.grouser_height;
   const std::vector<int>& hull = path_.hull();
   const Eigen::Matrix3d cyl_rot =
       Eigen::AngleAxisd(M_PI / 2.0, Eigen::Vector3d::UnitX()).toRotationMatrix();
   for (int side = 0; side < 2; ++side) {
+    const double y = sideSign(side) * p.track_y;
     for (size_t i = 0; i < hull.size(); ++i) {
       const WheelParams& w = p.wheels[hull[i]];
       dGeomID cyl = addCylinder(frame_[side], outer, p.track.width);
@@ -47,7 +51,7 @@ SurfaceTrackModel::SurfaceTrackModel(OdeWorld& world, OctreeTerrain& terrain,
         r[row * 4 + 3] = 0.0;
       }
       dGeomSetOffsetRotation(cyl, r);
-      dGeomSetOffsetPosition(cyl, w.x, 0.0, w.z);
+      dGeomSetOffsetPosition(cyl, w.x, y, w.z);
       belt_geoms_[side].push_back(cyl);
       const WheelParams& next = p.wheels[hull[(i + 1) % hull.size()]];
       const Eigen::Vector2d a(w.x, w.z), b(next.x, next.z);
@@ -56,7 +60,7 @@ SurfaceTrackModel::SurfaceTrackModel(OdeWorld& world, OctreeTerrain& terrain,
       // Outer half of the run between the two axles (the belt's straight part).
       const Eigen::Vector2d c = 0.5 * (a + b) + 0.5 * outer * out;
       dGeomID box = addBox(frame_[side], Eigen::Vector3d((b - a).norm(), p.track.width, outer),
-                           Eigen::Vector3d(c.x(), 0.0, c.y()));
+                           Eigen::Vector3d(c.x(), y, c.y()));
       const Eigen::Matrix3d box_rot =
           Eigen::AngleAxisd(-std::atan2(d.y(), d.x()), Eigen::Vector3d::UnitY()).toRotationMatrix();
       for (int row = 0; row < 3; ++row) {
