@@ -8,6 +8,7 @@
 
 #include "tracked_planner/physics/health.h"
 #include "tracked_planner/physics/octree_terrain.h"
+#include "tracked_planner/physics/ode_body.h"
 #include "tracked_planner/physics/ode_world.h"
 #include "tracked_planner/physics/vehicle_params.h"
 
@@ -119,10 +120,5 @@ class VehicleModel {
 inline double sideSign(int side) {
   return side == 0 ? 1.0 : -1.0;
 }
-
-/// @brief Rotation part of a body's pose.
-Eigen::Matrix3d bodyRotation(dBodyID body);
-/// @brief Position of a body.
-Eigen::Vector3d bodyPosition(dBodyID body);
 
 }  // namespace tracked_planner::physics

@@ -5,22 +5,9 @@
 
 #include <Eigen/Geometry>
 
+#include "tracked_planner/physics/ode_body.h"
+
 namespace tracked_planner::physics {
-namespace {
-
-Eigen::Matrix3d rotationOf(dBodyID body) {
-  const dReal* r = dBodyGetRotation(body);  // row-major 3x4
-  Eigen::Matrix3d m;
-  m << r[0], r[1], r[2], r[4], r[5], r[6], r[8], r[9], r[10];
-  return m;
-}
-
-Eigen::Vector3d positionOf(dBodyID body) {
-  const dReal* p = dBodyGetPosition(body);
-  return Eigen::Vector3d(p[0], p[1], p[2]);
-}
-
-}  // namespace
 
 PlanarJoint::PlanarJoint(dWorldID world, dBodyID element, dBodyID frame,
                          const Eigen::Vector3d& normal_frame, const Eigen::Vector3d& anchor_frame,
@@ -40,7 +27,7 @@ PlanarJoint::PlanarJoint(dWorldID world, dBodyID element, dBodyID frame,
       std::abs(normal_frame_.x()) < 0.9 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY();
   const Eigen::Vector3d u_local = normal_frame_.cross(seed).normalized();
   const Eigen::Vector3d w_local = normal_frame_.cross(u_local);
-  const Eigen::Matrix3d r2 = rotationOf(frame_);
+  const Eigen::Matrix3d r2 = bodyRotation(frame_);
   const Eigen::Vector3d u = r2 * u_local;
   const Eigen::Vector3d w = r2 * w_local;
   dJointSetAMotorAxis(motor_, 0, 2, u.x(), u.y(), u.z());
@@ -53,9 +40,9 @@ PlanarJoint::PlanarJoint(dWorldID world, dBodyID element, dBodyID frame,
 
 void PlanarJoint::geometry(Eigen::Vector3d* n, Eigen::Vector3d* a, Eigen::Vector3d* p1,
                            Eigen::Vector3d* p2) const {
-  const Eigen::Matrix3d r2 = rotationOf(frame_);
-  *p1 = positionOf(element_);
-  *p2 = positionOf(frame_);
+  const Eigen::Matrix3d r2 = bodyRotation(frame_);
+  *p1 = bodyPosition(element_);
+  *p2 = bodyPosition(frame_);
   *n = r2 * normal_frame_;
   *a = *p2 + r2 * anchor_frame_;
 }
@@ -67,8 +54,8 @@ double PlanarJoint::offset() const {
 }
 
 double PlanarJoint::angularError() const {
-  const Eigen::Vector3d a1 = rotationOf(element_) * axis_element_;
-  const Eigen::Vector3d n = rotationOf(frame_) * normal_frame_;
+  const Eigen::Vector3d a1 = bodyRotation(element_) * axis_element_;
+  const Eigen::Vector3d n = bodyRotation(frame_) * normal_frame_;
   return std::atan2(a1.cross(n).norm(), a1.dot(n));
 }
 
@@ -94,7 +81,7 @@ void PlanarJoint::addRows(dJointGroupID group, double fps, double erp) {
     dJointID joint = dJointCreateContact(world_, group, &contact);
     dJointAttach(joint, element_, frame_);
   }
-  const Eigen::Vector3d a1 = rotationOf(element_) * axis_element_;
+  const Eigen::Vector3d a1 = bodyRotation(element_) * axis_element_;
   const Eigen::Vector3d e = a1.cross(n);
   dVector3 u, w;
   dJointGetAMotorAxis(motor_, 0, u);

@@ -17,18 +17,6 @@ ModelType modelTypeFromString(const std::string& word) {
               "unknown track model '" + word + "' (expected chain or surface)");
 }
 
-Eigen::Matrix3d bodyRotation(dBodyID body) {
-  const dReal* r = dBodyGetRotation(body);
-  Eigen::Matrix3d m;
-  m << r[0], r[1], r[2], r[4], r[5], r[6], r[8], r[9], r[10];
-  return m;
-}
-
-Eigen::Vector3d bodyPosition(dBodyID body) {
-  const dReal* p = dBodyGetPosition(body);
-  return Eigen::Vector3d(p[0], p[1], p[2]);
-}
-
 VehicleModel::VehicleModel(OdeWorld& world, OctreeTerrain& terrain, const VehicleParams& params)
     : world_(world), terrain_(terrain), params_(params) {
   validateVehicleParams(params_);
