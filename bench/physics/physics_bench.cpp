@@ -95,8 +95,8 @@ void terrainQueries() {
   ensureOdeThread();
   std::printf("\n### Terrain geom: one element box against the octree\n\n");
   std::printf(
-      "| occupied leaves | tree build (s) | query (CPU us) | leaves tested / query "
-      "|\n|---:|---:|---:|---:|\n");
+      "| occupied leaves | tree build (s) | query (CPU us) | leaves in box / query | "
+      "collided / query |\n|---:|---:|---:|---:|---:|\n");
   for (int n : {20, 100, 316}) {
     const auto b0 = Clock::now();
     const auto tree = roughField(n, 10, 0.05, 1);
@@ -113,7 +113,8 @@ void terrainQueries() {
       dCollide(box, terrain.geom(), 16, contacts, sizeof(dContactGeom));
     }
     const double us = 1e6 * (cpuSeconds() - t0) / queries;
-    std::printf("| %zu | %.2f | %.2f | %.1f |\n", tree->getNumLeafNodes(), build, us,
+    std::printf("| %zu | %.2f | %.2f | %.1f | %.1f |\n", tree->getNumLeafNodes(), build, us,
+                static_cast<double>(terrain.stats().leaves_visited) / queries,
                 static_cast<double>(terrain.stats().leaves_tested) / queries);
     dGeomDestroy(box);
   }
