@@ -91,6 +91,7 @@ PlannerNodeParams loadPlannerNodeParams(const ros::NodeHandle& pnh) {
   p.map_limits.max_columns = readCount(pnh, "max_map_columns", p.map_limits.max_columns);
   p.max_marker_motions = readCount(pnh, "max_marker_motions", p.max_marker_motions);
   p.max_marker_vertices = readCount(pnh, "max_marker_vertices", p.max_marker_vertices);
+  read(pnh, "use_goal_heading", p.use_goal_heading, "a bool");
   p.robot = loadFile(pnh, "robot_config",
                      [](const std::string& f) { return physics::loadRobotConfig(f); });
   p.traversability = loadFile(pnh, "traversability_config", [](const std::string& f) {

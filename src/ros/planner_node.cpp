@@ -206,6 +206,11 @@ planning::PlanRequest PlannerNode::makeRequest(const PlanQuery& q) const {
 
   const auto goal = toMapFrame(q.goal, Status::kInvalidGoal, "goal");
   r.goal = Eigen::Vector3d(goal.pose.position.x, goal.pose.position.y, goal.pose.position.z);
+  // The goal pose's heading (in the map frame) becomes part of the goal when asked for; an
+  // all-zero quaternion still means "no orientation given", so any heading will do.
+  const geometry_msgs::Quaternion& given = q.goal.pose.orientation;
+  const bool has_orientation = given.x != 0.0 || given.y != 0.0 || given.z != 0.0 || given.w != 0.0;
+  if (params_.use_goal_heading && has_orientation) r.goal_yaw = yawOf(goal.pose.orientation);
 
   if (q.start.header.frame_id.empty()) {
     geometry_msgs::TransformStamped tf;

@@ -21,7 +21,10 @@ struct PlannerNodeParams {
   terrain::MapLimits map_limits;  ///< max_map_bytes, max_map_nodes, max_map_columns
   std::size_t max_marker_motions = 50000;    ///< expanded motions drawn (evenly subsampled)
   std::size_t max_marker_vertices = 200000;  ///< traversability vertices drawn (subsampled)
-  physics::RobotConfig robot;                ///< from `robot_config`
+  /// Plan to the goal pose's heading too (within the planner's goal_yaw_tolerance_deg); false:
+  /// the goal is a position and its orientation is ignored.
+  bool use_goal_heading = false;
+  physics::RobotConfig robot;                             ///< from `robot_config`
   traversability::TraversabilitySettings traversability;  ///< from `traversability_config`
   planning::PlannerSettings planner;  ///< `planner_config`, then the per-key overrides
 };
