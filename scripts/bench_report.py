@@ -78,7 +78,8 @@ def summarise(runs):
                        for r in ok if r.get("path_duration_s", 0) > 0 and r.get("propagation_step_s")]
         replay_s = [r["path_duration_s"] / r["surface_replay_s"] for r in ok
                     if r.get("surface_replay_s", 0) > 0]
-        replay_c = [r["path_duration_s"] / r["chain_replay_s"] for r in ok
+        # A chain replay stops at its first unhealthy step: only the simulated part counts.
+        replay_c = [r.get("chain_replayed_s", r["path_duration_s"]) / r["chain_replay_s"] for r in ok
                     if r.get("chain_replay_s", 0) > 0]
         rows.append({
             "scenario": scenario, "cell": cell, "k": rs[0]["k"], "model": rs[0]["model"],

@@ -186,13 +186,20 @@ void planInChild(const BenchArgs& a, const BenchConfig& config, const planning::
   const double surface_replay_s = secondsSince(ts);
   channel.send({{"stage", "surface_replay"}, {"surface_replay_s", surface_replay_s}});
   const auto tc = Clock::now();
+  // With the planner's validity: a replay that turns unhealthy (leaves the map, blows up) stops
+  // there, with the reason, and only the simulated part counts for its real-time factor.
   const planning::ValidationResult v = planning::validatePlan(
       sc.map, robot, physics::ModelType::kChain, request.start, r.path, r.goal,
-      request.settings.goal_radius, request.settings.propagation_step);
+      request.settings.goal_radius, request.settings.propagation_step,
+      planning::validationChecksFor(request.settings));
+  const double chain_replay_s = secondsSince(tc);
+  const double replayed_s = v.failure.empty() ? path_s : v.failure_time_s;
   channel.send({{"stage", "chain"},
                 {"chain_valid", v.reached},
                 {"chain_goal_distance_m", v.goal_distance_m},
-                {"chain_replay_s", secondsSince(tc)}});
+                {"chain_failure", v.failure},
+                {"chain_replayed_s", replayed_s},  // simulated seconds (less when it stopped)
+                {"chain_replay_s", chain_replay_s}});
 }
 
 // Folds a plan child's messages and its resource use into one run record.

@@ -26,6 +26,11 @@ struct HealthLimits {
   /// rad/s, wheels excluded. A link wraps a wheel at v/r (12.5 rad/s at full speed) and whips
   /// several times faster when struck by rubble; 20x the wrap rate is a body blowing up.
   double max_angular_speed = 250.0;
+  /// m: a link this far off its track plane is not held by the planar rows (they hold ~2 mm).
+  double max_planar_error = 0.01;
+  /// m: a hinge opened by about one link pitch means the chain loop is coming apart (the rubble
+  /// stability test's bound). Not part of Health::exploding; the planner checks it separately.
+  double max_hinge_error = 0.05;
 };
 
 }  // namespace tracked_planner::physics

@@ -13,7 +13,8 @@ enum StateFlag : unsigned {
   kFlagNonFinite = 1u << 0,
   kFlagExploding = 1u << 1,
   kFlagChassisContact = 1u << 2,
-  kFlagStopped = 1u << 3,  ///< the search stopped during this motion: not fully simulated
+  kFlagStopped = 1u << 3,     ///< the search stopped during this motion: not fully simulated
+  kFlagConstraint = 1u << 4,  ///< a chain constraint error past HealthLimits (planar, hinge)
 };
 
 /// @brief OMPL state space holding the full physical state of the robot.

@@ -17,17 +17,14 @@
 namespace tracked_planner::planning {
 
 /// @brief What a re-simulation must keep after every physics step to count as healthy: the
-/// planner's own validity (PhysicsValidityChecker: finite, not exploding, chassis off the
-/// terrain, roll/pitch, on the map) plus bounds on the chain model's constraint errors.
+/// planner's own validity (PhysicsValidityChecker: finite, not exploding, chain constraint
+/// errors within bounds, chassis off the terrain, roll/pitch, on the map).
 struct ValidationChecks {
-  ValidityLimits limits;         ///< roll/pitch/chassis contact, as the planner applies them
-  physics::HealthLimits health;  ///< the speed bounds behind "exploding"
-  double map_margin = 0.5;       ///< m the chassis may leave the map's x/y bounds
-  /// Largest link offset from its track plane (m); the chain's planar rows hold about 2 mm.
-  double max_planar_error = 0.01;
-  /// Largest gap between a hinge's two anchors (m): about one link pitch means the chain loop
-  /// is coming apart (the bound the rubble stability test uses).
-  double max_hinge_error = 0.05;
+  ValidityLimits limits;  ///< roll/pitch/chassis contact, as the planner applies them
+  /// Speed bounds behind "exploding" and the chain's planar/hinge error bounds, as the
+  /// planner's propagator applies them (HealthLimits defaults).
+  physics::HealthLimits health;
+  double map_margin = 0.5;  ///< m the chassis may leave the map's x/y bounds
 };
 
 /// @brief The checks the planner applies for `settings` (roll, pitch, chassis contact, margin).

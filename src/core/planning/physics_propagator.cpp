@@ -20,6 +20,9 @@ unsigned PhysicsPropagator::flagsOf(const physics::Simulation& sim,
   if (h.non_finite) flags |= kFlagNonFinite;
   if (h.exploding) flags |= kFlagExploding;
   if (h.chassis_contact) flags |= kFlagChassisContact;
+  if (h.max_planar_error > limits.max_planar_error || h.max_hinge_error > limits.max_hinge_error) {
+    flags |= kFlagConstraint;
+  }
   return flags;
 }
 
@@ -58,7 +61,9 @@ void PhysicsPropagator::propagate(const ompl::base::State* state,
     ++done;
     const unsigned f = flagsOf(sim, limits_);
     flags |= f & kFlagChassisContact;
-    if (f & (kFlagNonFinite | kFlagExploding)) {
+    // A broken state ends the motion (the validity checker rejects it); a chain torn past its
+    // bounds is as unusable as an exploded one.
+    if (f & (kFlagNonFinite | kFlagExploding | kFlagConstraint)) {
       flags |= f;
       break;
     }

@@ -18,6 +18,7 @@ std::string PhysicsValidityChecker::whyInvalid(const ompl::base::State* state) c
   if (flags & kFlagStopped) return "planning stopped during the motion to this state";
   if (flags & kFlagNonFinite) return "the simulation produced a non-finite state";
   if (flags & kFlagExploding) return "the simulation exploded (velocity above the physical bound)";
+  if (flags & kFlagConstraint) return "a chain constraint error is past its bound (planar, hinge)";
   if (limits_.reject_chassis_contact && (flags & kFlagChassisContact)) {
     return "the chassis touches the terrain";
   }

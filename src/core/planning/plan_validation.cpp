@@ -29,8 +29,8 @@ ValidationChecks validationChecksFor(const PlannerSettings& settings) {
 
 std::string unhealthyReason(const physics::Simulation& sim, const ValidationChecks& checks,
                             const Eigen::AlignedBox3d& bounds) {
-  // The same order and words as PhysicsValidityChecker::whyInvalid, then the constraint errors
-  // the planner does not check (a surface model has none).
+  // The same checks and order as PhysicsPropagator::flagsOf + PhysicsValidityChecker, with the
+  // figures in the words (a surface model has no constraint errors).
   const physics::Health h = sim.health(checks.health);
   std::ostringstream why;
   if (h.non_finite) return "the simulation produced a non-finite state";
@@ -39,22 +39,23 @@ std::string unhealthyReason(const physics::Simulation& sim, const ValidationChec
         << h.max_angular_speed << " rad/s over the physical bound)";
     return why.str();
   }
+  const physics::HealthLimits& bound = checks.health;
+  if (h.max_planar_error > bound.max_planar_error) {
+    why << "a track link is " << h.max_planar_error << " m off its track plane (bound "
+        << bound.max_planar_error << " m)";
+    return why.str();
+  }
+  if (h.max_hinge_error > bound.max_hinge_error) {
+    why << "a chain hinge opened by " << h.max_hinge_error << " m (bound " << bound.max_hinge_error
+        << " m)";
+    return why.str();
+  }
   if (checks.limits.reject_chassis_contact && h.chassis_contact) {
     return "the chassis touches the terrain";
   }
   if (std::abs(h.roll) > checks.limits.max_roll) return "the robot rolls over the limit";
   if (std::abs(h.pitch) > checks.limits.max_pitch) return "the robot pitches over the limit";
   if (!bounds.contains(sim.chassisPose().translation())) return "the robot left the map";
-  if (h.max_planar_error > checks.max_planar_error) {
-    why << "a track link is " << h.max_planar_error << " m off its track plane (bound "
-        << checks.max_planar_error << " m)";
-    return why.str();
-  }
-  if (h.max_hinge_error > checks.max_hinge_error) {
-    why << "a chain hinge opened by " << h.max_hinge_error << " m (bound " << checks.max_hinge_error
-        << " m)";
-    return why.str();
-  }
   return "";
 }
 

@@ -64,6 +64,8 @@ TEST(PhysicsValidityChecker, FlagsAndAttitudeMakeStatesInvalid) {
   EXPECT_FALSE(f.si->isValid(s.get()));
   f.space->setFlags(s.get(), kFlagNonFinite);
   EXPECT_FALSE(f.si->isValid(s.get()));
+  f.space->setFlags(s.get(), kFlagConstraint);
+  EXPECT_FALSE(f.si->isValid(s.get()));
   f.space->setFlags(s.get(), 0);
   // Rolled 90 degrees about x: a roll-over.
   double* q = PhysicsStateSpace::snapshot(s.get()) + PhysicsStateSpace::kChassisQuaternion;

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "planning_test_utils.h"
+#include "tracked_planner/planning/physics_propagator.h"
 #include "tracked_planner/planning/plan_validation.h"
 #include "tracked_planner/terrain/builtin_worlds.h"
 
@@ -83,7 +84,7 @@ TEST(PlanValidation, ChainConstraintErrorsOverTheirBoundStopTheReplay) {
   const physics::RobotConfig robot = test::shippedRobot();
   const Eigen::Vector4d start(0.0, 0.0, 0.0, 0.0);
   ValidationChecks checks;
-  checks.max_hinge_error = 1e-5;  // far below what the PGS solve leaves (about a millimetre)
+  checks.health.max_hinge_error = 1e-5;  // far below what the PGS solve leaves (about a millimetre)
   const ValidationResult v =
       validatePlan(map, robot, physics::ModelType::kChain, start, straight(0.5, 1.0),
                    Eigen::Vector3d(0.5, 0.0, 0.0), 0.5, 0.1, checks);
@@ -94,6 +95,23 @@ TEST(PlanValidation, ChainConstraintErrorsOverTheirBoundStopTheReplay) {
       validatePlan(map, robot, physics::ModelType::kSurface, start, straight(0.5, 1.0),
                    Eigen::Vector3d(0.5, 0.0, 0.0), 0.5, 0.1, checks);
   EXPECT_TRUE(surface.failure.empty()) << surface.failure;
+}
+
+// The planner's propagator flags the same constraint bounds (HealthLimits), so a chain plan is
+// never built through states its validation would refuse.
+TEST(PlanValidation, ThePlannerFlagsTheSameChainConstraintBounds) {
+  const physics::RobotConfig robot = test::shippedRobot();
+  physics::Simulation sim(world("flat"), robot.vehicle, physics::ModelType::kChain, robot.world);
+  sim.placeRobot(0.0, 0.0, 0.0, 0.0);
+  EXPECT_EQ(PhysicsPropagator::flagsOf(sim, physics::HealthLimits()) & kFlagConstraint, 0u);
+  physics::HealthLimits tight;
+  tight.max_hinge_error = 1e-5;
+  EXPECT_NE(PhysicsPropagator::flagsOf(sim, tight) & kFlagConstraint, 0u);
+  ValidationChecks checks;
+  checks.health = tight;
+  EXPECT_EQ(unhealthyReason(sim, checks, chassisBounds(*world("flat"), 0.5))
+                .rfind("a chain hinge opened by", 0),
+            0u);
 }
 
 }  // namespace
