@@ -60,16 +60,25 @@ class OctreeTerrain {
   /// touch the geom, and each geom's leaf list is reused while its AABB covers the same leaf
   /// keys. Both leave every contact bitwise unchanged; off is the plain loop (tests, bench).
   void setQueryShortcuts(bool on) { shortcuts_ = on; }
+  /// @brief Merge neighbouring leaves of a query box that share a surface normal and a layer
+  /// into one box before colliding (default off): a flat floor is then one box instead of a
+  /// grid of leaves whose seams split every line contact into more, arbitrary points.
+  void setMergeCoplanarLeaves(bool on) {
+    merge_ = on;
+    leaf_cache_.clear();
+  }
   /// @brief Query counters since construction.
   const Stats& stats() const { return stats_; }
   /// @brief Outward surface normal of the leaf at `centre` with edge `size` (zero if undefined).
   Eigen::Vector3d surfaceNormal(const Eigen::Vector3d& centre, double size, unsigned depth);
 
  private:
-  /// One occupied leaf of a query box; `normal` points into normal_cache_ once looked up.
+  /// One occupied leaf of a query box (or a box of coplanar leaves merged, see
+  /// setMergeCoplanarLeaves); `normal` points into normal_cache_ once looked up.
   struct Leaf {
     Eigen::Vector3d centre;
-    double size;
+    Eigen::Vector3d half;  // half extents (a leaf: half its size on every axis)
+    double size;           // the (first) leaf's edge, for its surface normal
     unsigned depth;
     const Eigen::Vector3d* normal;
   };
@@ -100,6 +109,9 @@ class OctreeTerrain {
   std::unordered_map<std::uint64_t, Eigen::Vector3d>
       normal_cache_;  // exact: results must not depend on it
   bool shortcuts_ = true;
+  bool merge_ = false;
+  /// Merges touching leaves of `leaves` along x, then y (same layer, same normal).
+  void mergeCoplanar(std::vector<Leaf>* leaves);
   // Per robot geom: the leaves of its last query box. The tree is const, so a list depends
   // only on its keys and is exact whenever they match (after a restore too).
   std::unordered_map<dGeomID, LeafRange> leaf_cache_;

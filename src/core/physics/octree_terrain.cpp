@@ -109,9 +109,9 @@ ShapeBound shapeBound(dGeomID geom) {
   return s;
 }
 
-// Half extent of an axis-aligned cube of half size h along unit direction u.
-double cubeSupport(const Eigen::Vector3d& u, double h) {
-  return h * (std::abs(u.x()) + std::abs(u.y()) + std::abs(u.z()));
+// Half extent of an axis-aligned box of half extents h along unit direction u.
+double cubeSupport(const Eigen::Vector3d& u, const Eigen::Vector3d& h) {
+  return h.x() * std::abs(u.x()) + h.y() * std::abs(u.y()) + h.z() * std::abs(u.z());
 }
 
 // True if some separating axis proves that the cube (centre c, half size h) and the shape are
@@ -119,7 +119,7 @@ double cubeSupport(const Eigen::Vector3d& u, double h) {
 // changes nothing (only exact separating axes are used: the shape's own axes and, for a
 // cylinder, the radial direction towards the cube). The leaf iterator already bounds the world
 // axes by the shape's AABB.
-bool separated(const ShapeBound& s, const Eigen::Vector3d& c, double h) {
+bool separated(const ShapeBound& s, const Eigen::Vector3d& c, const Eigen::Vector3d& h) {
   constexpr double kMargin = 1e-6;  // touching within rounding still goes to ODE
   const Eigen::Vector3d d = c - s.centre;
   if (s.kind == ShapeBound::kBox) {
@@ -137,6 +137,13 @@ bool separated(const ShapeBound& s, const Eigen::Vector3d& c, double h) {
     if (dist > 1e-12 && dist > s.half[0] + cubeSupport(radial / dist, h) + kMargin) return true;
   }
   return false;
+}
+
+// Both undefined (a slab one leaf thick), or the same direction.
+bool sameNormal(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+  if (a.squaredNorm() == 0.0 || b.squaredNorm() == 0.0)
+    return a.squaredNorm() == 0.0 && b.squaredNorm() == 0.0;
+  return a.dot(b) >= 1.0 - 1e-12;
 }
 
 bool alignedWithAny(const Eigen::Vector3d& n, const Eigen::Vector3d axes[3]) {
@@ -257,12 +264,50 @@ std::vector<OctreeTerrain::Leaf>& OctreeTerrain::leavesIn(dGeomID geom,
     // inlining, so the contacts changed with unrelated edits.
     const octomap::OcTreeKey& key = it.getKey();
     const unsigned depth = it.getDepth();
+    const double size = it.getSize();
     range.leaves.push_back(
         {Eigen::Vector3d(tree_->keyToCoord(key[0], depth), tree_->keyToCoord(key[1], depth),
                          tree_->keyToCoord(key[2], depth)),
-         it.getSize(), depth, nullptr});
+         Eigen::Vector3d::Constant(0.5 * size), size, depth, nullptr});
   }
+  if (merge_) mergeCoplanar(&range.leaves);
   return range.leaves;
+}
+
+void OctreeTerrain::mergeCoplanar(std::vector<Leaf>* leaves) {
+  for (Leaf& leaf : *leaves)
+    leaf.normal = &cachedNormal(leaf.centre, leaf.size, leaf.depth);
+  // Greedy in list order (deterministic): a box absorbs a touching box of the same cross
+  // section and surface normal along x, then the rows merge along y.
+  for (int axis = 0; axis < 2; ++axis) {
+    const int other = axis == 0 ? 1 : 0;  // the other horizontal axis
+    bool merged = true;
+    while (merged) {
+      merged = false;
+      for (size_t i = 0; i < leaves->size() && !merged; ++i) {
+        Leaf& a = (*leaves)[i];
+        for (size_t j = i + 1; j < leaves->size(); ++j) {
+          const Leaf& b = (*leaves)[j];
+          const double tol = 1e-9 * (a.size + b.size);
+          if (a.half[other] != b.half[other] || a.half[2] != b.half[2] ||
+              std::abs(a.centre[other] - b.centre[other]) > tol ||
+              std::abs(a.centre[2] - b.centre[2]) > tol || !sameNormal(*a.normal, *b.normal)) {
+            continue;
+          }
+          const double gap =
+              std::abs(a.centre[axis] - b.centre[axis]) - a.half[axis] - b.half[axis];
+          if (std::abs(gap) > tol) continue;  // not touching
+          const double lo = std::min(a.centre[axis] - a.half[axis], b.centre[axis] - b.half[axis]);
+          const double hi = std::max(a.centre[axis] + a.half[axis], b.centre[axis] + b.half[axis]);
+          a.centre[axis] = 0.5 * (lo + hi);
+          a.half[axis] = 0.5 * (hi - lo);
+          leaves->erase(leaves->begin() + static_cast<std::ptrdiff_t>(j));
+          merged = true;
+          break;
+        }
+      }
+    }
+  }
 }
 
 int OctreeTerrain::collide(dGeomID other, int max_contacts, dContactGeom* contacts, int skip) {
@@ -287,18 +332,17 @@ int OctreeTerrain::collide(dGeomID other, int max_contacts, dContactGeom* contac
   const ShapeBound bound = shortcuts_ ? shapeBound(other) : ShapeBound();
   for (Leaf& leaf : leavesIn(other, lo, hi)) {
     ++stats_.leaves_visited;
-    const double size = leaf.size;
     const Eigen::Vector3d& c = leaf.centre;
     // Most leaves in a rotated geom's AABB miss the geom; ODE's cylinder-box test alone was a
     // quarter of a surface-model step.
-    if (separated(bound, c, 0.5 * size)) continue;
+    if (separated(bound, c, leaf.half)) continue;
     ++stats_.leaves_tested;
-    dGeomBoxSetLengths(scratch_, size, size, size);
+    dGeomBoxSetLengths(scratch_, 2.0 * leaf.half.x(), 2.0 * leaf.half.y(), 2.0 * leaf.half.z());
     dGeomSetPosition(scratch_, c.x(), c.y(), c.z());
     dContactGeom tmp[4];
     const int n = dCollide(scratch_, other, 4, tmp, sizeof(dContactGeom));
     if (n <= 0) continue;
-    if (!leaf.normal) leaf.normal = &cachedNormal(c, size, leaf.depth);
+    if (!leaf.normal) leaf.normal = &cachedNormal(c, leaf.size, leaf.depth);
     const Eigen::Vector3d& surface = *leaf.normal;
     for (int i = 0; i < n; ++i) {
       dContactGeom g = tmp[i];

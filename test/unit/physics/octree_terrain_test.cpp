@@ -56,44 +56,81 @@ TEST(OctreeTerrain, GeomsOutsideTheKeyRangeOrNotFiniteTouchNothing) {
 
 // The separating-axis pre-test and the per-geom leaf cache must not change a single contact:
 // random boxes and cylinders, at random poses over rubble and moved in small steps (the cache
-// hits), give bitwise the same contacts as the plain loop.
+// hits), give bitwise the same contacts as the plain loop, with and without merged leaves.
 TEST(OctreeTerrain, QueryShortcutsLeaveContactsBitwiseUnchanged) {
   ensureOdeThread();
   const auto map = test::world("rubble");
-  OctreeTerrain fast(map, nullptr), plain(map, nullptr);
-  plain.setQueryShortcuts(false);
-  std::mt19937 rng(5);
-  std::uniform_real_distribution<double> x(1.5, 5.0), y(-2.0, 2.0), z(-0.02, 0.25), unit(-1, 1),
-      len(0.02, 0.4);
-  std::vector<dContactGeom> a(64), b(64);
-  int touching = 0;
-  for (int shape = 0; shape < 200; ++shape) {
-    dGeomID g = shape % 2 ? dCreateCylinder(nullptr, 0.5 * len(rng), len(rng))
-                          : dCreateBox(nullptr, len(rng), len(rng), len(rng));
-    dQuaternion q = {unit(rng), unit(rng), unit(rng), unit(rng)};
-    dNormalize4(q);
-    dGeomSetQuaternion(g, q);
-    Eigen::Vector3d p(x(rng), y(rng), z(rng));
-    for (int move = 0; move < 10; ++move) {
-      dGeomSetPosition(g, p.x(), p.y(), p.z());
-      const int na = fast.collide(g, 64, a.data(), sizeof(dContactGeom));
-      const int nb = plain.collide(g, 64, b.data(), sizeof(dContactGeom));
-      ASSERT_EQ(na, nb) << "shape " << shape << " move " << move;
-      for (int i = 0; i < na; ++i) {
-        for (int k = 0; k < 3; ++k) {
-          EXPECT_EQ(a[i].pos[k], b[i].pos[k]);
-          EXPECT_EQ(a[i].normal[k], b[i].normal[k]);
+  for (const bool merge : {false, true}) {
+    OctreeTerrain fast(map, nullptr), plain(map, nullptr);
+    plain.setQueryShortcuts(false);
+    fast.setMergeCoplanarLeaves(merge);
+    plain.setMergeCoplanarLeaves(merge);
+    std::mt19937 rng(5);
+    std::uniform_real_distribution<double> x(1.5, 5.0), y(-2.0, 2.0), z(-0.02, 0.25), unit(-1, 1),
+        len(0.02, 0.4);
+    std::vector<dContactGeom> a(64), b(64);
+    int touching = 0;
+    for (int shape = 0; shape < 200; ++shape) {
+      dGeomID g = shape % 2 ? dCreateCylinder(nullptr, 0.5 * len(rng), len(rng))
+                            : dCreateBox(nullptr, len(rng), len(rng), len(rng));
+      dQuaternion q = {unit(rng), unit(rng), unit(rng), unit(rng)};
+      dNormalize4(q);
+      dGeomSetQuaternion(g, q);
+      Eigen::Vector3d p(x(rng), y(rng), z(rng));
+      for (int move = 0; move < 10; ++move) {
+        dGeomSetPosition(g, p.x(), p.y(), p.z());
+        const int na = fast.collide(g, 64, a.data(), sizeof(dContactGeom));
+        const int nb = plain.collide(g, 64, b.data(), sizeof(dContactGeom));
+        ASSERT_EQ(na, nb) << "shape " << shape << " move " << move;
+        for (int i = 0; i < na; ++i) {
+          for (int k = 0; k < 3; ++k) {
+            EXPECT_EQ(a[i].pos[k], b[i].pos[k]);
+            EXPECT_EQ(a[i].normal[k], b[i].normal[k]);
+          }
+          EXPECT_EQ(a[i].depth, b[i].depth);
         }
-        EXPECT_EQ(a[i].depth, b[i].depth);
+        touching += na > 0;
+        p += 0.004 * Eigen::Vector3d(unit(rng), unit(rng), unit(rng));
       }
-      touching += na > 0;
-      p += 0.004 * Eigen::Vector3d(unit(rng), unit(rng), unit(rng));
+      dGeomDestroy(g);
     }
-    dGeomDestroy(g);
+    // The poses must exercise contacts, and the pre-test must actually skip leaves.
+    EXPECT_GT(touching, 300);
+    EXPECT_LT(fast.stats().leaves_tested, plain.stats().leaves_tested);
   }
-  // The poses must exercise contacts, and the pre-test must actually skip leaves.
-  EXPECT_GT(touching, 300);
-  EXPECT_LT(fast.stats().leaves_tested, plain.stats().leaves_tested);
+}
+
+// A flat floor is a grid of leaves; a belt box resting across a seam got contacts at the seam
+// instead of its own corners. With coplanar leaves merged it gets its four corners, as on a
+// single leaf.
+TEST(OctreeTerrain, MergedCoplanarLeavesGiveTheFootprintCorners) {
+  ensureOdeThread();
+  const auto map = test::world("flat");
+  dGeomID box = dCreateBox(nullptr, 0.27, 0.12, 0.1);
+  // Across the x = 2.0 seam of the floor's leaves, 1 mm deep.
+  dGeomSetPosition(box, 2.01, 0.2, 0.049);
+  std::vector<dContactGeom> c(64);
+  for (int merge = 0; merge < 2; ++merge) {
+    OctreeTerrain terrain(map, nullptr);
+    terrain.setMergeCoplanarLeaves(merge == 1);
+    const int n = terrain.collide(box, 64, c.data(), sizeof(dContactGeom));
+    ASSERT_EQ(n, 4);
+    int corners = 0;
+    for (int i = 0; i < n; ++i) {
+      const bool x_end =
+          std::abs(c[i].pos[0] - 1.875) < 1e-9 || std::abs(c[i].pos[0] - 2.145) < 1e-9;
+      const bool y_end = std::abs(c[i].pos[1] - 0.14) < 1e-9 || std::abs(c[i].pos[1] - 0.26) < 1e-9;
+      corners += x_end && y_end;
+      EXPECT_NEAR(c[i].depth, 0.001, 1e-9);
+    }
+    if (merge == 1) {
+      EXPECT_EQ(corners, 4);
+      EXPECT_EQ(terrain.stats().leaves_tested, 1u);
+    } else {
+      EXPECT_LT(corners, 4);  // the seam took two of them: what the merge is for
+    }
+  }
+  dGeomDestroy(box);
 }
 
 }  // namespace
