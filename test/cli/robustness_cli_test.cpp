@@ -151,7 +151,9 @@ TEST(RobustnessCli, TheTreeCapStopsThePlanWithItsStatus) {
 }
 
 // Ctrl-C in the middle of a search that cannot finish soon (256 candidates of up to 60 steps
-// per expansion): the CLI writes the partial result and exits 1 within a second.
+// per expansion, on the stairs, which the planner does not solve in 30 s): the CLI writes the
+// partial result and exits 1 within a second. (On builtin:step the faster surface model found
+// its exact solution in 3.9 s, before the interrupt at 4 s.)
 TEST(RobustnessCli, InterruptDuringPlanningWritesThePartialResultWithinASecond) {
   const std::string yaml = writeFile("slow.yaml", "planner:\n  max_control_steps: 60\n");
   const std::string out = tmp("int_out");
@@ -160,7 +162,7 @@ TEST(RobustnessCli, InterruptDuringPlanningWritesThePartialResultWithinASecond) 
   if (pid == 0) {
     freopen("/dev/null", "w", stdout);
     freopen((out + ".err").c_str(), "w", stderr);
-    execl(TP_CLI_PATH, TP_CLI_PATH, "plan", "--map", "builtin:step", "--no-png",
+    execl(TP_CLI_PATH, TP_CLI_PATH, "plan", "--map", "builtin:stairs", "--no-png",
           "--controls-per-step", "256", "--time-limit", "120", "--planner-config", yaml.c_str(),
           "--out", out.c_str(), static_cast<char*>(nullptr));
     _exit(127);
