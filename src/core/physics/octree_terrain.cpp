@@ -277,34 +277,30 @@ std::vector<OctreeTerrain::Leaf>& OctreeTerrain::leavesIn(dGeomID geom,
 void OctreeTerrain::mergeCoplanar(std::vector<Leaf>* leaves) {
   for (Leaf& leaf : *leaves)
     leaf.normal = &cachedNormal(leaf.centre, leaf.size, leaf.depth);
-  // Greedy in list order (deterministic): a box absorbs a touching box of the same cross
-  // section and surface normal along x, then the rows merge along y.
+  // Greedy in list order (deterministic): each box absorbs, one after another, the later boxes
+  // touching it with the same cross section and surface normal along x; then the rows merge
+  // along y. O(n^2) in the boxes of one query (an unpruned scan can put ~100 in a belt's box).
   for (int axis = 0; axis < 2; ++axis) {
     const int other = axis == 0 ? 1 : 0;  // the other horizontal axis
-    bool merged = true;
-    while (merged) {
-      merged = false;
-      for (size_t i = 0; i < leaves->size() && !merged; ++i) {
-        Leaf& a = (*leaves)[i];
-        for (size_t j = i + 1; j < leaves->size(); ++j) {
-          const Leaf& b = (*leaves)[j];
-          const double tol = 1e-9 * (a.size + b.size);
-          if (a.half[other] != b.half[other] || a.half[2] != b.half[2] ||
-              std::abs(a.centre[other] - b.centre[other]) > tol ||
-              std::abs(a.centre[2] - b.centre[2]) > tol || !sameNormal(*a.normal, *b.normal)) {
-            continue;
-          }
-          const double gap =
-              std::abs(a.centre[axis] - b.centre[axis]) - a.half[axis] - b.half[axis];
-          if (std::abs(gap) > tol) continue;  // not touching
-          const double lo = std::min(a.centre[axis] - a.half[axis], b.centre[axis] - b.half[axis]);
-          const double hi = std::max(a.centre[axis] + a.half[axis], b.centre[axis] + b.half[axis]);
-          a.centre[axis] = 0.5 * (lo + hi);
-          a.half[axis] = 0.5 * (hi - lo);
-          leaves->erase(leaves->begin() + static_cast<std::ptrdiff_t>(j));
-          merged = true;
-          break;
+    for (size_t i = 0; i < leaves->size(); ++i) {
+      Leaf& a = (*leaves)[i];
+      for (size_t j = i + 1; j < leaves->size();) {
+        const Leaf& b = (*leaves)[j];
+        const double tol = 1e-9 * (a.size + b.size);
+        const double gap = std::abs(a.centre[axis] - b.centre[axis]) - a.half[axis] - b.half[axis];
+        if (a.half[other] != b.half[other] || a.half[2] != b.half[2] ||
+            std::abs(a.centre[other] - b.centre[other]) > tol ||
+            std::abs(a.centre[2] - b.centre[2]) > tol || std::abs(gap) > tol ||
+            !sameNormal(*a.normal, *b.normal)) {
+          ++j;
+          continue;
         }
+        const double lo = std::min(a.centre[axis] - a.half[axis], b.centre[axis] - b.half[axis]);
+        const double hi = std::max(a.centre[axis] + a.half[axis], b.centre[axis] + b.half[axis]);
+        a.centre[axis] = 0.5 * (lo + hi);
+        a.half[axis] = 0.5 * (hi - lo);
+        leaves->erase(leaves->begin() + static_cast<std::ptrdiff_t>(j));
+        j = i + 1;  // a grew: earlier boxes may touch it now
       }
     }
   }
