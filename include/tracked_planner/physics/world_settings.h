@@ -15,7 +15,7 @@ struct ContactMaterial {
 struct WorldSettings {
   double step = 0.01;   ///< Fixed integration step (s).
   int iterations = 40;  ///< QuickStep iterations per step (chain model).
-  /// QuickStep iterations per step for the surface model: its ~60 rows on 3 bodies converge in
+  /// QuickStep iterations per step for the surface model: its ~25 rows on one body converge in
   /// far fewer sweeps than the chain's ~1 100 (see bench/RESULTS.md).
   int surface_iterations = 20;
   double erp = 0.2;                 ///< Global error reduction (joints, planar joint correction).
