@@ -110,6 +110,9 @@ class Simulation {
   std::unique_ptr<OctreeTerrain> terrain_;
   std::unique_ptr<VehicleModel> vehicle_model_;
   double time_ = 0.0;
+  int substeps_ = 1;                   ///< ODE steps per step() (chain_substeps for the chain)
+  bool step_chassis_contact_ = false;  ///< chassis contact in any substep of the last step
+  bool step_wheel_contact_ = false;    ///< wheel contact in any substep of the last step
 };
 
 }  // namespace tracked_planner::physics

@@ -18,6 +18,12 @@ struct WorldSettings {
   /// QuickStep iterations per step for the surface model: its ~25 rows on one body converge in
   /// far fewer sweeps than the chain's ~1 100 (see bench/RESULTS.md).
   int surface_iterations = 20;
+  /// ODE steps per `step` for the chain model (each of step / chain_substeps s, contacts and
+  /// planar rows rebuilt every substep). 2 holds its hinges to 0.3 cm instead of 3 cm under
+  /// reversals (the chain is no longer slack) for about 1.4-2x the chain's cost, but the drive
+  /// radius and the surface model's belt_slip were calibrated on the slack chain at 1 (see
+  /// docs/architecture.md, "Chain replays of surface plans").
+  int chain_substeps = 1;
   double erp = 0.2;                 ///< Global error reduction (joints, planar joint correction).
   double cfm = 1e-6;                ///< Global constraint force mixing.
   double gravity = -9.81;           ///< Gravity along world z (m/s^2).

@@ -177,6 +177,7 @@ RobotConfig loadRobotConfig(const std::string& yaml_path, const std::string& urd
     w.get("step", &s.step);
     w.get("iterations", &s.iterations);
     w.get("surface_iterations", &s.surface_iterations);
+    w.get("chain_substeps", &s.chain_substeps);
     w.get("erp", &s.erp);
     w.get("cfm", &s.cfm);
     w.get("gravity", &s.gravity);

@@ -28,7 +28,12 @@ Simulation::Simulation(std::shared_ptr<const octomap::OcTree> map, const Vehicle
   if (!map) throw Error(Status::kInvalidInput, "simulation needs a map");
   validateVehicleParams(vehicle_);
   validateWorldSettings(settings_);
-  world_ = std::make_unique<OdeWorld>(settings_);
+  // The chain may integrate in substeps: its world (and so its planar rows, tensioner and drive
+  // ramp, which read the world's step) runs at step / chain_substeps.
+  WorldSettings ode_settings = settings_;
+  if (model == ModelType::kChain) ode_settings.step = settings_.step / settings_.chain_substeps;
+  substeps_ = model == ModelType::kChain ? settings_.chain_substeps : 1;
+  world_ = std::make_unique<OdeWorld>(ode_settings);
   terrain_ = std::make_unique<OctreeTerrain>(std::move(map), world_->space());
   terrain_->setMaxContacts(settings_.max_contacts_per_geom);
   if (model == ModelType::kChain) {
@@ -213,10 +218,19 @@ void canonicaliseOrientation(dBodyID body) {
 }  // namespace
 
 void Simulation::step() {
-  vehicle_model_->prepareStep();
-  world_->step(static_cast<unsigned long>(std::llround(time_ / settings_.step)));
-  for (dBodyID body : vehicle_model_->bodies())
-    canonicaliseOrientation(body);
+  // One substep is exactly the former single step (same seed, same order).
+  const unsigned long index = static_cast<unsigned long>(std::llround(time_ / settings_.step));
+  bool chassis = false, wheel = false;
+  for (int k = 0; k < substeps_; ++k) {
+    vehicle_model_->prepareStep();
+    chassis = chassis || vehicle_model_->chassisContact();
+    wheel = wheel || vehicle_model_->wheelContact();
+    world_->step(index * static_cast<unsigned long>(substeps_) + static_cast<unsigned long>(k));
+    for (dBodyID body : vehicle_model_->bodies())
+      canonicaliseOrientation(body);
+  }
+  step_chassis_contact_ = chassis;
+  step_wheel_contact_ = wheel;
   time_ += settings_.step;
 }
 
@@ -254,8 +268,8 @@ Eigen::Vector3d Simulation::chassisAngularVelocity() const {
 
 Health Simulation::health(const HealthLimits& limits) const {
   Health h;
-  h.chassis_contact = vehicle_model_->chassisContact();
-  h.wheel_contact = vehicle_model_->wheelContact();
+  h.chassis_contact = step_chassis_contact_;  // in any substep of the last step
+  h.wheel_contact = step_wheel_contact_;
   const Eigen::Matrix3d r = chassisPose().linear();
   // Roll/pitch of the chassis z axis (yaw-independent).
   h.roll = std::atan2(r(2, 1), r(2, 2));

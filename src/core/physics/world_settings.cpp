@@ -28,6 +28,7 @@ void validateWorldSettings(const WorldSettings& s) {
   check(s.iterations >= 1 && s.iterations <= 1000, "iterations must be in [1, 1000]");
   check(s.surface_iterations >= 1 && s.surface_iterations <= 1000,
         "surface_iterations must be in [1, 1000]");
+  check(s.chain_substeps >= 1 && s.chain_substeps <= 16, "chain_substeps must be in [1, 16]");
   check(std::isfinite(s.erp) && s.erp > 0.0 && s.erp <= 1.0, "erp must be in (0, 1]");
   check(std::isfinite(s.cfm) && s.cfm >= 0.0, "cfm must be >= 0");
   check(std::isfinite(s.gravity), "gravity must be finite");

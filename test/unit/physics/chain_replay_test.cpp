@@ -46,8 +46,8 @@ void centreOfMass(const Simulation& sim, Eigen::Vector3d* position, Eigen::Vecto
 // A surface-model plan's opening on builtin:flat (seed 4 of the flat-far scenario at k = 1):
 // a pivot turn, then a hard reversal out of it. Its chain replay tipped onto the front incline
 // (33 degrees), whipped its links at 120 rad/s, opened hinges by 4.9 cm and later left the map.
-TEST(ChainReplay, ReversalOutOfAPivotStaysBounded) {
-  const RobotConfig cfg = robot();
+// Replays the sequence with `cfg`, asserting the bounds at every step; the worst hinge gap.
+double replayReversal(const RobotConfig& cfg) {
   Simulation sim(test::world("flat"), cfg.vehicle, ModelType::kChain, cfg.world);
   sim.placeRobot(0.0, 0.0, 0.0, 0.0);
   const std::vector<Control> controls = {
@@ -63,27 +63,56 @@ TEST(ChainReplay, ReversalOutOfAPivotStaysBounded) {
       sim.step();
       t += sim.stepTime();
       const Health h = sim.health();
-      ASSERT_TRUE(h.stable()) << "t " << t << ": non-finite " << h.non_finite << ", body speed "
+      EXPECT_TRUE(h.stable()) << "t " << t << ": non-finite " << h.non_finite << ", body speed "
                               << h.max_linear_speed << " m/s, spin " << h.max_angular_speed;
+      if (!h.stable()) return worst_hinge;
       Eigen::Vector3d com;
       centreOfMass(sim, &com, &v);
       // The robot as a whole never outruns its tracks, and never gets further than they carry it.
-      ASSERT_LT(v.head<2>().norm(), 1.25 * v_max) << "t " << t;
-      ASSERT_LT((com - com0).head<2>().norm(), v_max * t + 0.05) << "t " << t;
-      ASSERT_LT(std::abs(com.z() - com0.z()), 0.1) << "t " << t;
+      EXPECT_LT(v.head<2>().norm(), 1.25 * v_max) << "t " << t;
+      EXPECT_LT((com - com0).head<2>().norm(), v_max * t + 0.05) << "t " << t;
+      EXPECT_LT(std::abs(com.z() - com0.z()), 0.1) << "t " << t;
       // Links may whip (a slack chain), but not fly: a few times the track speed at most.
-      ASSERT_LT(h.max_linear_speed, 4.0 * v_max) << "t " << t;
+      EXPECT_LT(h.max_linear_speed, 4.0 * v_max) << "t " << t;
       // The loop stays closed: no hinge opens by more than two link pitches.
-      ASSERT_LT(h.max_hinge_error, 0.1) << "t " << t;
+      EXPECT_LT(h.max_hinge_error, 0.1) << "t " << t;
       worst_com_speed = std::max(worst_com_speed, v.head<2>().norm());
       worst_body_speed = std::max(worst_body_speed, h.max_linear_speed);
       worst_hinge = std::max(worst_hinge, h.max_hinge_error);
+      if (::testing::Test::HasFailure()) return worst_hinge;
     }
   }
   std::printf(
-      "reversal out of a pivot: robot speed <= %.2f m/s, body speed <= %.2f m/s, hinge "
-      "gap <= %.4f m, final pitch %.1f deg\n",
-      worst_com_speed, worst_body_speed, worst_hinge, sim.health().pitch * 180.0 / M_PI);
+      "reversal out of a pivot (%d substeps): robot speed <= %.2f m/s, body speed <= "
+      "%.2f m/s, hinge gap <= %.4f m, final pitch %.1f deg\n",
+      cfg.world.chain_substeps, worst_com_speed, worst_body_speed, worst_hinge,
+      sim.health().pitch * 180.0 / M_PI);
+  return worst_hinge;
+}
+
+// A surface-model plan's opening on builtin:flat (seed 4 of the flat-far scenario at k = 1):
+// a pivot turn, then a hard reversal out of it. Its chain replay tipped onto the front incline
+// (33 degrees), whipped its links at 120 rad/s, opened hinges by 3-5 cm and later left the map.
+TEST(ChainReplay, ReversalOutOfAPivotStaysBounded) {
+  replayReversal(robot());
+}
+
+// Two substeps per step hold the slack chain together (3 cm -> a few mm at 10 ms steps), and a
+// substepped step stays a pure function of the snapshot.
+TEST(ChainReplay, SubstepsHoldTheChainTogetherAndStayDeterministic) {
+  RobotConfig cfg = robot();
+  cfg.world.chain_substeps = 2;
+  EXPECT_LT(replayReversal(cfg), 0.01);
+  Simulation sim(test::world("flat"), cfg.vehicle, ModelType::kChain, cfg.world);
+  sim.placeRobot(0.0, 0.0, 0.0, 0.0);
+  sim.setTrackSpeeds(-0.6, 0.4);
+  sim.run(0.3);
+  const std::vector<double> from = sim.snapshot();
+  sim.run(0.2);
+  const std::vector<double> a = sim.snapshot();
+  sim.restore(from.data());
+  sim.run(0.2);
+  EXPECT_EQ(sim.snapshot(), a);
 }
 
 // Driving straight off the map's edge: once nothing supports it, the robot falls with exactly
