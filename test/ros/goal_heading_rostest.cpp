@@ -36,31 +36,36 @@ TEST(GoalHeading, ThePlanEndsFacingTheGoalPosesHeading) {
   msg.header.stamp = ros::Time::now();
   map_pub.publish(msg);
 
-  // 3 m ahead, arriving sideways (-y): driving straight reaches the position, not the heading.
-  // (This seed without a heading ends facing +y, so the test fails when the yaw is dropped.)
-  tracked_planner::Plan::Request req;
-  req.start = pose("map", 0.0, 0.0, 0.0);
-  req.goal = pose("map", 3.0, 0.0, 0.0);
-  const double yaw = -M_PI / 2.0;
-  req.goal.pose.orientation.z = std::sin(yaw / 2.0);
-  req.goal.pose.orientation.w = std::cos(yaw / 2.0);
-  tracked_planner::Plan::Response res;
-  ASSERT_TRUE(waitFor(
-      [&] {
-        res = callPlan(req);
-        return res.message.find("no map") == std::string::npos;
-      },
-      20.0));
-  ASSERT_EQ(res.status, "exact_solution") << res.message;
-  EXPECT_TRUE(res.validated) << res.message;
-  ASSERT_GE(res.path.poses.size(), 2U);
+  // 3 m ahead, arriving sideways: driving straight reaches the position, not the heading. The
+  // same goal is asked for facing +y and facing -y with the same seed: a node ignoring the
+  // orientation plans the same path twice, which cannot end within 20 degrees of both.
   const double tolerance = 20.0 * M_PI / 180.0;  // config/planner.yaml goal_yaw_tolerance_deg
-  const double error =
-      std::abs(std::remainder(headingOfPose(res.path.poses.back().pose) - yaw, 2.0 * M_PI));
-  std::printf("goal heading %.3f rad: the plan ends at heading %.3f rad after %zu poses (%s)\n",
-              yaw, headingOfPose(res.path.poses.back().pose), res.path.poses.size(),
-              res.message.c_str());
-  EXPECT_LE(error, tolerance + 1e-6) << "final heading off by " << error << " rad";
+  bool first = true;
+  for (const double yaw : {M_PI / 2.0, -M_PI / 2.0}) {
+    tracked_planner::Plan::Request req;
+    req.start = pose("map", 0.0, 0.0, 0.0);
+    req.goal = pose("map", 3.0, 0.0, 0.0);
+    req.goal.pose.orientation.z = std::sin(yaw / 2.0);
+    req.goal.pose.orientation.w = std::cos(yaw / 2.0);
+    tracked_planner::Plan::Response res;
+    // The map arrives asynchronously: the first request retries while the node has none.
+    ASSERT_TRUE(waitFor(
+        [&] {
+          res = callPlan(req);
+          return !first || res.message.find("no map") == std::string::npos;
+        },
+        20.0));
+    first = false;
+    ASSERT_EQ(res.status, "exact_solution") << res.message;
+    EXPECT_TRUE(res.validated) << res.message;
+    ASSERT_GE(res.path.poses.size(), 2U);
+    const double end = headingOfPose(res.path.poses.back().pose);
+    const double error = std::abs(std::remainder(end - yaw, 2.0 * M_PI));
+    std::printf("goal heading %.3f rad: the plan ends at heading %.3f rad after %zu poses\n", yaw,
+                end, res.path.poses.size());
+    EXPECT_LE(error, tolerance + 1e-6)
+        << "goal heading " << yaw << ": final heading off by " << error << " rad";
+  }
 }
 
 }  // namespace

@@ -103,27 +103,29 @@ TEST_F(BadRequests, EachGetsItsTypedStatusAndAMessage) {
 }
 
 TEST(TrackedPlanner, AGoalHeadingIsReachedAndValidated) {
-  // 3 m ahead on flat ground, arriving sideways (-y): the position alone is reached by driving
-  // straight, the heading needs a turn. (Seed 3 without a heading happens to end facing +y, so
-  // -y fails if the heading is ignored; +y passed either way.)
+  // 3 m ahead on flat ground, arriving sideways: the position alone is reached by driving
+  // straight, the heading needs a turn. Asked facing +y and facing -y with the same seed: a
+  // planner ignoring the heading would return one path for both, which cannot end within the
+  // tolerance of both.
   auto world = terrain::makeBuiltinWorld("flat", 0.05);
   TrackedPlanner planner(world.tree, test::shippedRobot(), test::shippedTraversability());
-  PlanRequest r;
-  r.goal = Eigen::Vector3d(3.0, 0.0, 0.0);
-  const double yaw = -M_PI / 2;
-  r.goal_yaw = yaw;
-  r.settings = test::shippedPlannerSettings();
-  r.settings.time_limit = 60.0;
-  r.settings.seed = 3;
-  const PlanResult result = planner.plan(r);
-  ASSERT_EQ(toString(result.status), "exact_solution") << result.message;
-  EXPECT_TRUE(result.validated) << result.message;
-  const double tolerance = r.settings.goal_yaw_tolerance_deg * M_PI / 180.0;
-  EXPECT_LE(headingError(result.path.back().pose, yaw), tolerance);
-  EXPECT_LE(headingError(result.trajectory.back(), yaw), tolerance);
-  EXPECT_LE(result.validation_goal_distance_m, r.settings.goal_radius);
-  ASSERT_TRUE(result.goal_yaw.has_value());
-  EXPECT_EQ(*result.goal_yaw, yaw);
+  for (const double yaw : {M_PI / 2, -M_PI / 2}) {
+    PlanRequest r;
+    r.goal = Eigen::Vector3d(3.0, 0.0, 0.0);
+    r.goal_yaw = yaw;
+    r.settings = test::shippedPlannerSettings();
+    r.settings.time_limit = 60.0;
+    r.settings.seed = 3;
+    const PlanResult result = planner.plan(r);
+    ASSERT_EQ(toString(result.status), "exact_solution") << yaw << ": " << result.message;
+    EXPECT_TRUE(result.validated) << yaw << ": " << result.message;
+    const double tolerance = r.settings.goal_yaw_tolerance_deg * M_PI / 180.0;
+    EXPECT_LE(headingError(result.path.back().pose, yaw), tolerance) << yaw;
+    EXPECT_LE(headingError(result.trajectory.back(), yaw), tolerance) << yaw;
+    EXPECT_LE(result.validation_goal_distance_m, r.settings.goal_radius) << yaw;
+    ASSERT_TRUE(result.goal_yaw.has_value());
+    EXPECT_EQ(*result.goal_yaw, yaw);
+  }
 }
 
 TEST(TrackedPlanner, IsolatedGoalIsUnreachableAndAGoalInsideItInvalid) {
