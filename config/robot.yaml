@@ -22,7 +22,8 @@ track:
 world:
   step: 0.01                 # fixed step (s)
   iterations: 40             # QuickStep iterations (chain model)
-  surface_iterations: 20     # QuickStep iterations (surface model: 3 bodies, ~60 rows)
+  chain_substeps: 1          # ODE steps per step for the chain (2 closes its hinge gaps, 1.4x cost)
+  surface_iterations: 20     # QuickStep iterations (surface model: one body, ~25 rows)
   erp: 0.2                   # joint error reduction (also the planar joint's correction)
   cfm: 1.0e-6                # constraint force mixing
   gravity: -9.81

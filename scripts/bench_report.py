@@ -69,14 +69,18 @@ def summarise(runs):
         times = [r["time_s"] if exact(r) else math.inf for r in rs]
         chain = [r["chain_valid"] for r in ok if "chain_valid" in r]
         chain_died = [r for r in ok if "chain_check_error" in r]
-        chain_dist = [r["chain_goal_distance_m"] for r in ok if "chain_goal_distance_m" in r]
+        # -1 (or null in older files) marks a chain replay that ended non-finite.
+        chain_dist = [r["chain_goal_distance_m"] for r in ok
+                      if r.get("chain_goal_distance_m") is not None
+                      and r["chain_goal_distance_m"] >= 0]
         rtf = [r["simulated_time_s"] / r["time_s"] for r in rs
                if r.get("time_s", 0) > 0 and "simulated_time_s" in r]
         rate = [r["propagations"] / r["time_s"] for r in rs
                 if r.get("time_s", 0) > 0 and "propagations" in r]
         floor_ratio = [r["propagations"] / (r["path_duration_s"] / r["propagation_step_s"] * max(r["k"], 1))
                        for r in ok if r.get("path_duration_s", 0) > 0 and r.get("propagation_step_s")]
-        replay_s = [r["path_duration_s"] / r["surface_replay_s"] for r in ok
+        replay_s = [r.get("surface_replayed_s", r["path_duration_s"]) / r["surface_replay_s"]
+                    for r in ok
                     if r.get("surface_replay_s", 0) > 0]
         # A chain replay stops at its first unhealthy step: only the simulated part counts.
         replay_c = [r.get("chain_replayed_s", r["path_duration_s"]) / r["chain_replay_s"] for r in ok

@@ -180,26 +180,31 @@ void planInChild(const BenchArgs& a, const BenchConfig& config, const planning::
   if (!a.chain_check || c.model != "surface" || r.status != Status::kExactSolution) return;
   // The same controls, open loop from the start, in both models: the chain check proper,
   // and a like-for-like physics cost per simulated second (no planner around it).
+  // Both with the planner's validity: a replay that turns unhealthy (leaves the map, blows up)
+  // stops there, with the reason, and only the simulated part counts for its real-time factor.
+  const planning::ValidationChecks checks = planning::validationChecksFor(request.settings);
   const auto ts = Clock::now();
-  planning::validatePlan(sc.map, robot, physics::ModelType::kSurface, request.start, r.path, r.goal,
-                         request.settings.goal_radius, request.settings.propagation_step);
+  const planning::ValidationResult vs = planning::validatePlan(
+      sc.map, robot, physics::ModelType::kSurface, request.start, r.path, r.goal,
+      request.settings.goal_radius, request.settings.propagation_step, checks);
   const double surface_replay_s = secondsSince(ts);
-  channel.send({{"stage", "surface_replay"}, {"surface_replay_s", surface_replay_s}});
+  channel.send({{"stage", "surface_replay"},
+                {"surface_replay_s", surface_replay_s},
+                {"surface_replayed_s", vs.failure.empty() ? path_s : vs.failure_time_s}});
   const auto tc = Clock::now();
-  // With the planner's validity: a replay that turns unhealthy (leaves the map, blows up) stops
-  // there, with the reason, and only the simulated part counts for its real-time factor.
   const planning::ValidationResult v = planning::validatePlan(
       sc.map, robot, physics::ModelType::kChain, request.start, r.path, r.goal,
-      request.settings.goal_radius, request.settings.propagation_step,
-      planning::validationChecksFor(request.settings));
+      request.settings.goal_radius, request.settings.propagation_step, checks);
   const double chain_replay_s = secondsSince(tc);
   const double replayed_s = v.failure.empty() ? path_s : v.failure_time_s;
-  channel.send({{"stage", "chain"},
-                {"chain_valid", v.reached},
-                {"chain_goal_distance_m", v.goal_distance_m},
-                {"chain_failure", v.failure},
-                {"chain_replayed_s", replayed_s},  // simulated seconds (less when it stopped)
-                {"chain_replay_s", chain_replay_s}});
+  channel.send(
+      {{"stage", "chain"},
+       {"chain_valid", v.reached},
+       // -1 when not finite: JSON has no NaN (nlohmann writes null).
+       {"chain_goal_distance_m", std::isfinite(v.goal_distance_m) ? v.goal_distance_m : -1.0},
+       {"chain_failure", v.failure},
+       {"chain_replayed_s", replayed_s},  // simulated seconds (less when it stopped)
+       {"chain_replay_s", chain_replay_s}});
 }
 
 // Folds a plan child's messages and its resource use into one run record.

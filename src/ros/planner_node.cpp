@@ -32,10 +32,15 @@ bool sameMap(const tracked_planner::Octomap& a, const tracked_planner::Octomap& 
 }
 
 // An all-zero quaternion (a request that left orientation out) means "no rotation".
+// An all-zero (unset), tiny or non-finite quaternion gives no orientation.
+bool givesOrientation(const geometry_msgs::Quaternion& q) {
+  const double n = std::sqrt(q.x * q.x + q.y * q.y + q.z * q.z + q.w * q.w);
+  return std::isfinite(n) && n >= 1e-9;
+}
+
 geometry_msgs::Quaternion sanitised(const geometry_msgs::Quaternion& q) {
   geometry_msgs::Quaternion out = q;
-  const double n = std::sqrt(q.x * q.x + q.y * q.y + q.z * q.z + q.w * q.w);
-  if (!std::isfinite(n) || n < 1e-9) {
+  if (!givesOrientation(q)) {
     out.x = out.y = out.z = 0.0;
     out.w = 1.0;
   }
@@ -206,11 +211,11 @@ planning::PlanRequest PlannerNode::makeRequest(const PlanQuery& q) const {
 
   const auto goal = toMapFrame(q.goal, Status::kInvalidGoal, "goal");
   r.goal = Eigen::Vector3d(goal.pose.position.x, goal.pose.position.y, goal.pose.position.z);
-  // The goal pose's heading (in the map frame) becomes part of the goal when asked for; an
-  // all-zero quaternion still means "no orientation given", so any heading will do.
-  const geometry_msgs::Quaternion& given = q.goal.pose.orientation;
-  const bool has_orientation = given.x != 0.0 || given.y != 0.0 || given.z != 0.0 || given.w != 0.0;
-  if (params_.use_goal_heading && has_orientation) r.goal_yaw = yawOf(goal.pose.orientation);
+  // The goal pose's heading (in the map frame) becomes part of the goal when asked for; a
+  // quaternion that gives no orientation (all zero, the unset message) means any heading.
+  if (params_.use_goal_heading && givesOrientation(q.goal.pose.orientation)) {
+    r.goal_yaw = yawOf(goal.pose.orientation);
+  }
 
   if (q.start.header.frame_id.empty()) {
     geometry_msgs::TransformStamped tf;

@@ -150,10 +150,10 @@ TEST(RobustnessCli, TheTreeCapStopsThePlanWithItsStatus) {
   std::system(("rm -rf " + out + " " + yaml).c_str());
 }
 
-// Ctrl-C in the middle of a search that cannot finish soon (256 candidates of up to 60 steps
-// per expansion, on the stairs, which the planner does not solve in 30 s): the CLI writes the
-// partial result and exits 1 within a second. (On builtin:step the faster surface model found
-// its exact solution in 3.9 s, before the interrupt at 4 s.)
+// Ctrl-C in the middle of a search that cannot finish (256 candidates of up to 60 steps per
+// expansion, towards a goal 5 m away with a 1 mm radius, which no motion ends in): the CLI
+// writes the partial result and exits 1 within a second. (Reachable goals made this depend on
+// the search's speed: builtin:step was solved in 3.9 s, before the interrupt at 4 s.)
 TEST(RobustnessCli, InterruptDuringPlanningWritesThePartialResultWithinASecond) {
   const std::string yaml = writeFile("slow.yaml", "planner:\n  max_control_steps: 60\n");
   const std::string out = tmp("int_out");
@@ -162,9 +162,9 @@ TEST(RobustnessCli, InterruptDuringPlanningWritesThePartialResultWithinASecond) 
   if (pid == 0) {
     freopen("/dev/null", "w", stdout);
     freopen((out + ".err").c_str(), "w", stderr);
-    execl(TP_CLI_PATH, TP_CLI_PATH, "plan", "--map", "builtin:stairs", "--no-png",
-          "--controls-per-step", "256", "--time-limit", "120", "--planner-config", yaml.c_str(),
-          "--out", out.c_str(), static_cast<char*>(nullptr));
+    execl(TP_CLI_PATH, TP_CLI_PATH, "plan", "--map", "builtin:flat", "--start", "0,0,0,0", "--goal",
+          "5,0,0,0.001", "--no-png", "--controls-per-step", "256", "--time-limit", "120",
+          "--planner-config", yaml.c_str(), "--out", out.c_str(), static_cast<char*>(nullptr));
     _exit(127);
   }
   // The map and its graph take well under a second; give the search time to start.

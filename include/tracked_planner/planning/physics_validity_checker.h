@@ -1,5 +1,7 @@
 #pragma once
 
+#include <cmath>
+
 #include <ompl/base/StateValidityChecker.h>
 
 #include "tracked_planner/planning/physics_state_space.h"
@@ -8,8 +10,8 @@ namespace tracked_planner::planning {
 
 /// @brief Limits that make a simulated state unusable for planning.
 struct ValidityLimits {
-  double max_roll = 0.785;   ///< rad
-  double max_pitch = 0.873;  ///< rad
+  double max_roll = 45.0 * M_PI / 180.0;   ///< rad (PlannerSettings::max_roll_deg)
+  double max_pitch = 50.0 * M_PI / 180.0;  ///< rad (PlannerSettings::max_pitch_deg)
   bool reject_chassis_contact = true;
 };
 

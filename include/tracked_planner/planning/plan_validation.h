@@ -16,7 +16,7 @@
 
 namespace tracked_planner::planning {
 
-/// @brief What a re-simulation must keep after every physics step to count as healthy: the
+/// @brief What a re-simulation must keep to count as healthy (see unhealthyReason()): the
 /// planner's own validity (PhysicsValidityChecker: finite, not exploding, chain constraint
 /// errors within bounds, chassis off the terrain, roll/pitch, on the map).
 struct ValidationChecks {
@@ -44,8 +44,9 @@ struct ValidationResult {
 
 /// @brief Re-simulates `path`'s controls from `start` in a fresh world (open loop), as the
 /// robot would execute them, and checks the final ground contact point is within `radius` of
-/// `goal`. The simulation's health is checked after every physics step against `checks`; the
-/// first unhealthy step ends the re-simulation and the plan is not reached.
+/// `goal`. The simulation's health is checked against `checks` where the planner checks it
+/// (see unhealthyReason()); the first unhealthy step ends the re-simulation and the plan is not
+/// reached.
 ValidationResult validatePlan(std::shared_ptr<const octomap::OcTree> map,
                               const physics::RobotConfig& robot, physics::ModelType model,
                               const Eigen::Vector4d& start, const std::vector<PathPoint>& path,
@@ -53,9 +54,11 @@ ValidationResult validatePlan(std::shared_ptr<const octomap::OcTree> map,
                               const ValidationChecks& checks = ValidationChecks());
 
 /// @brief Why the simulation's current state is unhealthy under `checks` ("" if healthy);
-/// `bounds` is the chassis box (chassisBounds()).
+/// `bounds` is the chassis box (chassisBounds()). Roll, pitch and the map bounds are checked
+/// only `at_sample` (a state the planner's validity checker sees: the end of a propagation
+/// step); the rest always, as the planner's propagator does after every physics step.
 std::string unhealthyReason(const physics::Simulation& sim, const ValidationChecks& checks,
-                            const Eigen::AlignedBox3d& bounds);
+                            const Eigen::AlignedBox3d& bounds, bool at_sample = true);
 
 /// @brief The chassis position box of a map: its x/y extent plus `margin`, 1 m below and 2 m
 /// above (the planner's state bounds).

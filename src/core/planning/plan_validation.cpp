@@ -28,24 +28,27 @@ ValidationChecks validationChecksFor(const PlannerSettings& settings) {
 }
 
 std::string unhealthyReason(const physics::Simulation& sim, const ValidationChecks& checks,
-                            const Eigen::AlignedBox3d& bounds) {
-  // The same checks and order as PhysicsPropagator::flagsOf + PhysicsValidityChecker, with the
-  // figures in the words (a surface model has no constraint errors).
+                            const Eigen::AlignedBox3d& bounds, bool at_sample) {
+  // The same checks and order as the planner: PhysicsPropagator::flagsOf after every physics
+  // step, PhysicsValidityChecker (roll, pitch, map) on the state ending each propagation step.
+  // The stream is built only for a failure (this runs every physics step).
   const physics::Health h = sim.health(checks.health);
-  std::ostringstream why;
+  const physics::HealthLimits& bound = checks.health;
   if (h.non_finite) return "the simulation produced a non-finite state";
   if (h.exploding) {
+    std::ostringstream why;
     why << "the simulation exploded (body speed " << h.max_linear_speed << " m/s, spin "
         << h.max_angular_speed << " rad/s over the physical bound)";
     return why.str();
   }
-  const physics::HealthLimits& bound = checks.health;
   if (h.max_planar_error > bound.max_planar_error) {
+    std::ostringstream why;
     why << "a track link is " << h.max_planar_error << " m off its track plane (bound "
         << bound.max_planar_error << " m)";
     return why.str();
   }
   if (h.max_hinge_error > bound.max_hinge_error) {
+    std::ostringstream why;
     why << "a chain hinge opened by " << h.max_hinge_error << " m (bound " << bound.max_hinge_error
         << " m)";
     return why.str();
@@ -53,6 +56,7 @@ std::string unhealthyReason(const physics::Simulation& sim, const ValidationChec
   if (checks.limits.reject_chassis_contact && h.chassis_contact) {
     return "the chassis touches the terrain";
   }
+  if (!at_sample) return "";
   if (std::abs(h.roll) > checks.limits.max_roll) return "the robot rolls over the limit";
   if (std::abs(h.pitch) > checks.limits.max_pitch) return "the robot pitches over the limit";
   if (!bounds.contains(sim.chassisPose().translation())) return "the robot left the map";
@@ -77,15 +81,17 @@ ValidationResult validatePlan(std::shared_ptr<const octomap::OcTree> map,
     const long steps = std::lround(p.duration / sim.stepTime());
     for (long i = 1; i <= steps; ++i) {
       sim.step();
-      // Checked after every step, as the planner's propagator does: a blown-up or fallen robot
-      // is never simulated further (a NaN state would only get worse, and ODE aborts on some).
-      result.failure = unhealthyReason(sim, checks, bounds);
+      // Checked when the planner checks: its propagator after every step (a blown-up or
+      // fallen robot is never simulated further; a NaN state would only get worse, and ODE
+      // aborts on some), its validity checker on the state ending each propagation step.
+      const bool at_sample = i % per_sample == 0 || i == steps;
+      result.failure = unhealthyReason(sim, checks, bounds, at_sample);
       if (!result.failure.empty()) {
         result.failure_time_s = sim.time() - t0;
         result.trajectory.push_back(sim.chassisPose());
         break;
       }
-      if (i % per_sample == 0 || i == steps) result.trajectory.push_back(sim.chassisPose());
+      if (at_sample) result.trajectory.push_back(sim.chassisPose());
     }
   }
   result.final_contact = contactPointOf(sim.chassisPose(), robot.vehicle.groundOffset());

@@ -127,14 +127,12 @@ PlanResult TrackedPlanner::planOrThrow(const PlanRequest& request, const PlanCal
   }
   auto si = std::make_shared<oc::SpaceInformation>(space, cspace);
   auto pool = std::make_shared<SimulationPool>(make_sim);
-  auto propagator = std::make_shared<PhysicsPropagator>(si.get(), space.get(), pool);
+  // One set of limits for the search and its validation (validatePlan below).
+  const ValidationChecks checks = validationChecksFor(s);
+  auto propagator = std::make_shared<PhysicsPropagator>(si.get(), space.get(), pool, checks.health);
   auto replay = std::make_shared<ReplayPropagator>(si.get(), propagator);
   si->setStatePropagator(replay);
-  ValidityLimits limits;
-  limits.max_roll = s.max_roll_deg * M_PI / 180.0;
-  limits.max_pitch = s.max_pitch_deg * M_PI / 180.0;
-  limits.reject_chassis_contact = s.reject_chassis_contact;
-  auto checker = std::make_shared<PhysicsValidityChecker>(si.get(), space.get(), limits);
+  auto checker = std::make_shared<PhysicsValidityChecker>(si.get(), space.get(), checks.limits);
   si->setStateValidityChecker(checker);
   si->setPropagationStepSize(s.propagation_step);
   si->setMinMaxControlDuration(static_cast<unsigned>(s.min_control_steps),
@@ -165,7 +163,7 @@ PlanResult TrackedPlanner::planOrThrow(const PlanRequest& request, const PlanCal
 
   ob::ScopedState<> start(space);
   start_sim.snapshot(PhysicsStateSpace::snapshot(start.get()));
-  space->setFlags(start.get(), PhysicsPropagator::flagsOf(start_sim, physics::HealthLimits()));
+  space->setFlags(start.get(), PhysicsPropagator::flagsOf(start_sim, checks.health));
   if (const std::string why = checker->whyInvalid(start.get()); !why.empty()) {
     throw Error(Status::kInvalidStart, "start state is invalid: " + why);
   }
@@ -255,7 +253,7 @@ PlanResult TrackedPlanner::planOrThrow(const PlanRequest& request, const PlanCal
     result.goal_distance_m = goal->distanceGoal(path.getState(path.getStateCount() - 1));
     const ValidationResult v =
         validatePlan(map_, robot_, s.model, request.start, result.path, heuristic->goal(),
-                     s.goal_radius, s.propagation_step, validationChecksFor(s));
+                     s.goal_radius, s.propagation_step, checks);
     // The goal's own measure (heading included) on the re-simulation's final pose; it is below
     // the radius only when the position is within it and the heading within its tolerance. A
     // re-simulation that turned unhealthy on the way never validates, wherever it ended.

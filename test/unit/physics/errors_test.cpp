@@ -84,6 +84,7 @@ TEST(RobotConfig, ShippedFilesLoadAndMatchTheDefaults) {
   EXPECT_DOUBLE_EQ(cfg.vehicle.track.element_mass, d.track.element_mass);
   EXPECT_EQ(cfg.world.iterations, WorldSettings().iterations);
   EXPECT_EQ(cfg.world.surface_iterations, WorldSettings().surface_iterations);
+  EXPECT_EQ(cfg.world.chain_substeps, WorldSettings().chain_substeps);
   EXPECT_DOUBLE_EQ(cfg.world.track_terrain.mu2, WorldSettings().track_terrain.mu2);
   const double length = d.wheels.back().x - d.wheels.front().x + 2.0 * (d.pitchRadius() + 0.0275);
   EXPECT_GT(length, 0.5);

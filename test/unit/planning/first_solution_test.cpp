@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <cstdio>
+
 #include "planning_test_utils.h"
 #include "tracked_planner/planning/tracked_planner.h"
 #include "tracked_planner/terrain/builtin_worlds.h"

@@ -114,5 +114,20 @@ TEST(PlanValidation, ThePlannerFlagsTheSameChainConstraintBounds) {
             0u);
 }
 
+// Roll, pitch and the map bounds are the validity checker's, which the planner applies to the
+// state ending each propagation step; between two such states the replay must not judge them,
+// or it refuses plans whose replay is the planned motion itself.
+TEST(PlanValidation, AttitudeIsCheckedOnlyWhereThePlannerChecksIt) {
+  const physics::RobotConfig robot = test::shippedRobot();
+  physics::Simulation sim(world("flat"), robot.vehicle, physics::ModelType::kSurface, robot.world);
+  sim.placeRobot(0.0, 0.0, 0.0, 0.0);
+  ValidationChecks checks;
+  checks.limits.max_roll = 10.0;
+  checks.limits.max_pitch = -1.0;  // any pitch is over it
+  const Eigen::AlignedBox3d bounds = chassisBounds(*world("flat"), 0.5);
+  EXPECT_EQ(unhealthyReason(sim, checks, bounds, true), "the robot pitches over the limit");
+  EXPECT_EQ(unhealthyReason(sim, checks, bounds, false), "");
+}
+
 }  // namespace
 }  // namespace tracked_planner::planning
