@@ -73,7 +73,8 @@ struct PlanResult {
   std::uint32_t seed = 0;
   bool validated = false;
   double validation_goal_distance_m = std::numeric_limits<double>::infinity();
-  /// Chassis poses every propagation step of the validation run (dense path).
+  /// Chassis poses every propagation step of the validation run (dense path); when the
+  /// re-simulation stopped at an unhealthy state it ends there, off that grid.
   std::vector<Eigen::Isometry3d> trajectory;
   Eigen::Vector3d goal = Eigen::Vector3d::Zero();  ///< the goal snapped to the surface
   std::optional<double> goal_yaw;                  ///< the requested heading, if any
