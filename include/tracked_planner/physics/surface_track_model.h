@@ -7,13 +7,16 @@
 
 namespace tracked_planner::physics {
 
-/// @brief The fast model: the same chassis; each track is one rigid body shaped like the belt
+/// @brief The fast model: the same chassis; each track is one rigid belt shaped like its
 /// envelope (a cylinder per hull wheel, a box per straight run) whose contacts with the terrain
 /// move at the track speed (ODE contact motion along the belt direction, dContactMotion1 with
-/// dContactFDir1), so traction is limited by friction only.
+/// dContactFDir1), so traction is limited by friction only. The belts are rigidly fixed to the
+/// chassis, so their geoms sit on the chassis body (with the tracks' mass lumped into it)
+/// rather than on two bodies held by fixed joints: the same rigid body without the joints'
+/// solver rows.
 class SurfaceTrackModel : public VehicleModel {
  public:
-  /// @brief Builds the chassis and both belt bodies in the rest configuration.
+  /// @brief Builds the chassis with both belts' geoms in the rest configuration.
   SurfaceTrackModel(OdeWorld& world, OctreeTerrain& terrain, const VehicleParams& params);
 
   void prepareStep() override;
