@@ -14,10 +14,11 @@ namespace tracked_planner::physics {
 /// @brief The terrain as one custom ODE geom over a shared, read-only OcTree.
 ///
 /// Colliding a robot geom with it visits only the occupied leaves inside that geom's AABB
-/// (octomap's bbx leaf iterator, O(log n + k)), collides a scratch box of each leaf's size
-/// against the geom with ODE's own box/cylinder/sphere colliders, and keeps the deepest
-/// contacts. Contacts on voxel faces get the leaf's surface normal estimated from its
-/// 26-neighbourhood occupancy (cached), so the voxel staircase of a ramp acts as the ramp, and
+/// (octomap's bbx leaf iterator, O(log n + k)), skips those a separating axis proves apart,
+/// collides a scratch box of each remaining leaf's size (or of a merged run of coplanar leaves,
+/// setMergeCoplanarLeaves()) against the geom with ODE's own box/cylinder/sphere colliders, and
+/// keeps the deepest contacts. Contacts on voxel faces get the leaf's surface normal estimated from
+/// its 26-neighbourhood occupancy (cached), so the voxel staircase of a ramp acts as the ramp, and
 /// contacts on faces buried in the solid are dropped, so seams between floor voxels do not
 /// snag. A robot box face resting on a voxel edge keeps its own normal (a belt on a step edge
 /// is pushed along its face normal). The octree is shared, never copied.
@@ -31,7 +32,7 @@ class OctreeTerrain {
   /// @brief Counters for the benchmark.
   struct Stats {
     std::uint64_t queries = 0;
-    std::uint64_t leaves_visited = 0;  ///< Occupied leaves in the query boxes.
+    std::uint64_t leaves_visited = 0;  ///< Occupied leaves (or merged boxes) in the query boxes.
     std::uint64_t leaves_tested = 0;   ///< Of those, handed to ODE's collider (not separated).
     std::uint64_t contacts = 0;
   };

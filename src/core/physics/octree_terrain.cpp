@@ -110,7 +110,7 @@ ShapeBound shapeBound(dGeomID geom) {
 }
 
 // Half extent of an axis-aligned box of half extents h along unit direction u.
-double cubeSupport(const Eigen::Vector3d& u, const Eigen::Vector3d& h) {
+double boxSupport(const Eigen::Vector3d& u, const Eigen::Vector3d& h) {
   return h.x() * std::abs(u.x()) + h.y() * std::abs(u.y()) + h.z() * std::abs(u.z());
 }
 
@@ -124,17 +124,17 @@ bool separated(const ShapeBound& s, const Eigen::Vector3d& c, const Eigen::Vecto
   const Eigen::Vector3d d = c - s.centre;
   if (s.kind == ShapeBound::kBox) {
     for (int k = 0; k < 3; ++k) {
-      if (std::abs(d.dot(s.axis[k])) > s.half[k] + cubeSupport(s.axis[k], h) + kMargin) return true;
+      if (std::abs(d.dot(s.axis[k])) > s.half[k] + boxSupport(s.axis[k], h) + kMargin) return true;
     }
     return false;
   }
   if (s.kind == ShapeBound::kCylinder) {
     const Eigen::Vector3d& a = s.axis[2];
     const double along = d.dot(a);
-    if (std::abs(along) > s.half[2] + cubeSupport(a, h) + kMargin) return true;
+    if (std::abs(along) > s.half[2] + boxSupport(a, h) + kMargin) return true;
     const Eigen::Vector3d radial = d - along * a;
     const double dist = radial.norm();
-    if (dist > 1e-12 && dist > s.half[0] + cubeSupport(radial / dist, h) + kMargin) return true;
+    if (dist > 1e-12 && dist > s.half[0] + boxSupport(radial / dist, h) + kMargin) return true;
   }
   return false;
 }
@@ -251,6 +251,13 @@ const Eigen::Vector3d& OctreeTerrain::cachedNormal(const Eigen::Vector3d& centre
 std::vector<OctreeTerrain::Leaf>& OctreeTerrain::leavesIn(dGeomID geom,
                                                           const octomap::OcTreeKey& lo,
                                                           const octomap::OcTreeKey& hi) {
+  // A robot has a few hundred geoms; a world whose geoms come and go (tests building many
+  // robots in one terrain) would grow the cache without bound, so it starts again when it is
+  // full. A dropped or reused entry costs one fresh scan: a list depends only on its keys.
+  constexpr std::size_t kMaxCachedGeoms = 2048;
+  if (shortcuts_ && leaf_cache_.size() >= kMaxCachedGeoms && leaf_cache_.count(geom) == 0) {
+    leaf_cache_.clear();
+  }
   LeafRange& range = shortcuts_ ? leaf_cache_[geom] : scratch_range_;
   if (shortcuts_ && range.filled && range.lo == lo && range.hi == hi) return range.leaves;
   range.lo = lo;
