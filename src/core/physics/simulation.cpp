@@ -39,6 +39,9 @@ Simulation::Simulation(std::shared_ptr<const octomap::OcTree> map, const Vehicle
   if (model == ModelType::kChain) {
     vehicle_model_ = std::make_unique<ChainTrackModel>(*world_, *terrain_, vehicle_);
   } else {
+    // The belt is long and flat: against a floor of leaves, every seam it spans split its line
+    // and face contacts into more (arbitrary) points and more collider calls.
+    terrain_->setMergeCoplanarLeaves(true);
     vehicle_model_ = std::make_unique<SurfaceTrackModel>(*world_, *terrain_, vehicle_);
     dWorldSetQuickStepNumIterations(world_->world(), settings_.surface_iterations);
   }

@@ -34,9 +34,6 @@ SurfaceTrackModel::SurfaceTrackModel(OdeWorld& world, OctreeTerrain& terrain,
   // bodies held by fixed joints were the same rigid body to within the solver's residual, and
   // their 12 joint rows were a quarter of the rows swept every step.
   buildChassisAndFrames(beltMass(p), true);
-  // The belt is long and flat: against a floor of leaves, every seam it spans split its line
-  // and face contacts into more (arbitrary) points and more collider calls.
-  terrain_.setMergeCoplanarLeaves(true);
   // Outer belt surface: pitch line plus half a plate plus the grousers.
   const double outer = p.pitchRadius() + 0.5 * p.track.element_thickness + p.track.grouser_height;
   const std::vector<int>& hull = path_.hull();
