@@ -18,10 +18,10 @@ namespace tracked_planner::planning {
 ///
 /// Thread-safe: each thread simulates in its own world from the pool. A non-finite or
 /// exploding input state is not simulated at all (ODE aborts on a non-finite quaternion): the
-/// result is the state, flagged. Stops stepping early
-/// (flagging the result) once the state is non-finite, exploding or past the chain's
-/// constraint bounds (kFlagConstraint), since nothing after that can be valid, and (flagging it kFlagStopped) once the search's SearchStop fires, so a
-/// cancel or the time limit never waits for a long motion or k candidates to finish.
+/// result is the state, flagged. Stops stepping early (flagging the result) once the state is
+/// non-finite, exploding or past the chain's constraint bounds (kFlagConstraint), since nothing
+/// after that can be valid, and (flagging it kFlagStopped) once the search's SearchStop fires,
+/// so a cancel or the time limit never waits for a long motion or k candidates to finish.
 class PhysicsPropagator : public ompl::control::StatePropagator {
  public:
   /// @brief A propagator over `space`, simulating in `pool`'s worlds.
