@@ -27,6 +27,8 @@ namespace {
 
 using testing::callPlan;
 using testing::pose;
+using testing::requestFor;
+using testing::slowed;
 using testing::waitFor;
 
 // A 5 cm step: still a platform to plan onto, but one the robot model climbs from any
@@ -38,11 +40,7 @@ const terrain::BuiltinWorld& world() {
 }
 
 tracked_planner::Plan::Request goodRequest() {
-  tracked_planner::Plan::Request req;
-  req.start = pose("map", world().start[0], world().start[1], world().start[2]);
-  req.goal = pose("map", world().goal[0], world().goal[1], world().goal[2]);
-  req.time_limit = 30.0;
-  return req;
+  return requestFor(world());
 }
 
 double groundOffset() {
@@ -199,12 +197,8 @@ TEST_F(PlannerNodeTest, BadRequestsGetTypedStatuses) {
   expectGoodPath(callPlan(req), world().start[0], world().start[1]);
 }
 
-// A request that cannot finish soon: 1024 candidates simulated per expansion.
 tracked_planner::Plan::Request slowRequest(double time_limit) {
-  auto req = goodRequest();
-  req.controls_per_step = 1024;
-  req.time_limit = time_limit;
-  return req;
+  return slowed(goodRequest(), time_limit);
 }
 
 TEST_F(PlannerNodeTest, ConcurrentRequestIsRefused) {

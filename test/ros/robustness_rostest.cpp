@@ -32,6 +32,8 @@ namespace {
 
 using testing::callPlan;
 using testing::pose;
+using testing::requestFor;
+using testing::slowed;
 using testing::waitFor;
 using Clock = std::chrono::steady_clock;
 
@@ -58,11 +60,7 @@ double groundOffset() {
 }
 
 tracked_planner::Plan::Request goodRequest() {
-  tracked_planner::Plan::Request req;
-  req.start = pose("map", step().start[0], step().start[1], step().start[2]);
-  req.goal = pose("map", step().goal[0], step().goal[1], step().goal[2]);
-  req.time_limit = 30.0;
-  return req;
+  return requestFor(step());
 }
 
 // The node's ERROR and WARN lines from /rosout.
@@ -246,12 +244,8 @@ TEST_F(RobustnessTest, MissingOrStaleTfIsAnInvalidStart) {
   EXPECT_NEAR(res.path.poses.front().pose.position.x, 0.2, 0.15);
 }
 
-// A request that cannot finish soon: 1024 candidates simulated per expansion.
 tracked_planner::Plan::Request slowRequest(double time_limit) {
-  auto req = goodRequest();
-  req.controls_per_step = 1024;
-  req.time_limit = time_limit;
-  return req;
+  return slowed(goodRequest(), time_limit);
 }
 
 TEST_F(RobustnessTest, ANewMapDuringPlanningIsUsedByTheNextPlan) {

@@ -10,6 +10,7 @@
 #include <ros/ros.h>
 
 #include "tracked_planner/Plan.h"
+#include "tracked_planner/terrain/builtin_worlds.h"
 
 namespace tracked_planner::ros_layer::testing {
 
@@ -32,6 +33,24 @@ inline geometry_msgs::PoseStamped pose(const std::string& frame, double x, doubl
   p.pose.position.z = z;
   p.pose.orientation.w = 1.0;
   return p;
+}
+
+/// @brief A plan request from `world`'s start to its goal, 30 s, everything else default.
+inline tracked_planner::Plan::Request requestFor(const terrain::BuiltinWorld& world) {
+  tracked_planner::Plan::Request req;
+  req.start = pose("map", world.start[0], world.start[1], world.start[2]);
+  req.goal = pose("map", world.goal[0], world.goal[1], world.goal[2]);
+  req.time_limit = 30.0;
+  return req;
+}
+
+/// @brief `req` made a request that cannot finish soon: 1024 candidates simulated per
+/// expansion, stopped by `time_limit`.
+inline tracked_planner::Plan::Request slowed(tracked_planner::Plan::Request req,
+                                             double time_limit) {
+  req.controls_per_step = 1024;
+  req.time_limit = time_limit;
+  return req;
 }
 
 /// @brief Calls a plan service (default /tracked_planner/plan); a failed call itself gives the
