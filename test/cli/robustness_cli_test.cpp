@@ -145,7 +145,8 @@ TEST(RobustnessCli, TheTreeCapStopsThePlanWithItsStatus) {
   EXPECT_TRUE(j["status"] == "approximate_solution" || j["status"] == "timeout") << j["status"];
   EXPECT_NE(j["message"].get<std::string>().find("max_tree_states"), std::string::npos)
       << j["message"];
-  EXPECT_LE(j["tree_states"].get<int>(), 40);
+  // Checked between expansions: the last may add up to max_control_steps (20) states past it.
+  EXPECT_LE(j["tree_states"].get<int>(), 40 + 20);
   EXPECT_NE(run.err.find("max_tree_states"), std::string::npos) << run.err;
   std::system(("rm -rf " + out + " " + yaml).c_str());
 }

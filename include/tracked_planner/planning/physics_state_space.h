@@ -1,5 +1,7 @@
 #pragma once
 
+#include <atomic>
+
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <Eigen/Geometry>
 
@@ -39,6 +41,13 @@ class PhysicsStateSpace : public ompl::base::RealVectorStateSpace {
   ompl::base::StateSamplerPtr allocDefaultStateSampler() const override;
   /// @brief The chassis-position projection with 0.25 m cells.
   void registerProjections() override;
+  /// @brief RealVectorStateSpace's, counted (liveStates()).
+  ompl::base::State* allocState() const override;
+  /// @brief RealVectorStateSpace's, counted (liveStates()).
+  void freeState(ompl::base::State* state) const override;
+  /// @brief States of this space allocated and not yet freed (thread-safe): the planner's
+  /// tree plus its samplers' scratch, i.e. what the search holds in memory.
+  std::size_t liveStates() const { return live_states_.load(std::memory_order_relaxed); }
 
   /// @brief Doubles of the physics snapshot at the start of a state.
   std::size_t snapshotSize() const { return snapshot_size_; }
@@ -73,6 +82,7 @@ class PhysicsStateSpace : public ompl::base::RealVectorStateSpace {
   std::size_t snapshot_size_;
   Eigen::AlignedBox3d bounds_;
   double ground_offset_;
+  mutable std::atomic<std::size_t> live_states_{0};
 };
 
 }  // namespace tracked_planner::planning

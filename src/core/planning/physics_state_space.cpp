@@ -130,4 +130,14 @@ void PhysicsStateSpace::registerProjections() {
   registerDefaultProjection(std::make_shared<ChassisProjection>(this));
 }
 
+ompl::base::State* PhysicsStateSpace::allocState() const {
+  live_states_.fetch_add(1, std::memory_order_relaxed);
+  return RealVectorStateSpace::allocState();
+}
+
+void PhysicsStateSpace::freeState(ompl::base::State* state) const {
+  live_states_.fetch_sub(1, std::memory_order_relaxed);
+  RealVectorStateSpace::freeState(state);
+}
+
 }  // namespace tracked_planner::planning

@@ -1,7 +1,10 @@
 #include "tracked_planner/planning/tracked_planner.h"
 
+#include <atomic>
+
 #include <chrono>
 #include <cmath>
+#include <limits>
 
 #include <ompl/base/PlannerData.h>
 #include <ompl/base/ProblemDefinition.h>
@@ -178,16 +181,19 @@ PlanResult TrackedPlanner::planOrThrow(const PlanRequest& request, const PlanCal
   planner->setup();
 
   // --- Search ---
-  const std::size_t max_expansions =
-      s.max_tree_states / (s.planner == "rrt" || s.planner == "sst"
-                               ? 1
-                               : static_cast<std::size_t>(s.max_control_steps));
+  // The cap counts the states the search holds: the space's live states past those held when
+  // the search first asks (the start, the planner's and the samplers' scratch). Counting
+  // expansions times the most states one expansion can add (as before) stopped OMPL's own
+  // sampler at 200 000 propagations holding 13 000 states, long before the time limit.
   // Thread-safe (candidate workers evaluate it inside their propagations).
+  constexpr std::size_t kUnset = std::numeric_limits<std::size_t>::max();
+  std::atomic<std::size_t> scratch_states{kUnset};
   auto capped = [&] {
-    const std::size_t expansions = s.use_heuristic
-                                       ? stats->expansions.load()
-                                       : propagator->propagations() / s.max_control_steps;
-    return expansions >= max_expansions;
+    const std::size_t live = space->liveStates();
+    std::size_t scratch = scratch_states.load();
+    // The first caller records its count; a loser of that race reads the winner's.
+    if (scratch == kUnset && scratch_states.compare_exchange_strong(scratch, live)) scratch = live;
+    return live > scratch && live - scratch >= s.max_tree_states;
   };
   const SearchStop stop(callbacks.cancel, s.time_limit, capped);
   propagator->setStop(&stop);

@@ -194,14 +194,16 @@ TEST(TreeCap, StopsPlanningWithAStatusAndThePlannerStaysUsable) {
   const LoadedScenario sc = loadScenario("step");
   TrackedPlanner planner(sc.map, test::shippedRobot(), test::shippedTraversability());
   PlanRequest r = stepRequest(sc);
-  r.settings.max_tree_states = 60;  // three KPIECE expansions of up to 20 steps
+  r.settings.max_tree_states = 60;
   r.settings.time_limit = 30.0;
   const auto t0 = Clock::now();
   const PlanResult capped = planner.plan(r);
   EXPECT_TRUE(capped.status == Status::kApproximateSolution || capped.status == Status::kTimeout)
       << toString(capped.status) << ": " << capped.message;
   EXPECT_NE(capped.message.find("max_tree_states"), std::string::npos) << capped.message;
-  EXPECT_LE(capped.tree_states, r.settings.max_tree_states);
+  // Checked between expansions: the last one may add up to max_control_steps states past it.
+  EXPECT_GE(capped.tree_states, r.settings.max_tree_states);
+  EXPECT_LE(capped.tree_states, r.settings.max_tree_states + r.settings.max_control_steps);
   EXPECT_LT(seconds(Clock::now() - t0), 20.0) << "the cap, not the time limit, ended it";
   // The same planner then plans again without the cap (a short hop: cheap).
   r.settings.max_tree_states = 200000;
