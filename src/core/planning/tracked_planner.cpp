@@ -1,7 +1,6 @@
 #include "tracked_planner/planning/tracked_planner.h"
 
 #include <atomic>
-
 #include <chrono>
 #include <cmath>
 #include <limits>
