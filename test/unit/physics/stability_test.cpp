@@ -8,9 +8,11 @@ namespace tracked_planner::physics {
 namespace {
 
 // Ten simulated minutes of seeded random track commands on rubble.
-// Known failure (issue 3 stays open): at t = 2.7 s, reversing hard out of a pivot turn, the
-// robot tips onto its front incline (CoM 5 cm behind the road wheel, 0.18 m high) and the links
-// under the idler leave their plane by 12 mm; see docs/architecture.md, "Acceptance status".
+// Known failure (issue 3): the ten minutes run without a non-finite state, an exploding body or
+// a link inside the terrain, and the worst planar error is 4.8 mm, but chain hinges open past
+// 5 cm (first at t = 8.6 s, worst 10.9 cm) when the random commands reverse the tracks at up
+// to 1 m/s: the sprocket's pull does not travel round the 40-link loop in 40 solver sweeps;
+// see docs/architecture.md, "Acceptance status".
 // Disabled so CI can land the rest; run with --gtest_also_run_disabled_tests.
 TEST(Stability, DISABLED_TenMinutesOfRandomControlsOnRubble) {
   const unsigned seed = 4242;
