@@ -269,13 +269,21 @@ TEST_F(PlannerNodeTest, ActionCancelStopsThePlan) {
   actionlib::SimpleActionClient<tracked_planner::PlanAction> client("/tracked_planner/plan_action",
                                                                     false);
   ASSERT_TRUE(client.waitForServer(ros::Duration(10.0)));
-  client.sendGoal(actionGoal());
+  // Cancelled as soon as the server accepts it. A cancel sent before that acknowledgement races
+  // inside actionlib's client: a status message the server published before it saw the goal,
+  // arriving after the cancel, marks the goal LOST (seen once in CI under load). 1024
+  // candidates per expansion keep the plan from finishing before the cancel arrives.
+  auto goal = actionGoal();
+  goal.controls_per_step = 1024;
+  std::atomic<bool> active{false};
+  client.sendGoal(goal, {}, [&] { active = true; });
+  ASSERT_TRUE(waitFor([&] { return active.load(); }, 20.0));
   client.cancelGoal();
   ASSERT_TRUE(client.waitForResult(ros::Duration(20.0)));
-  const auto state = client.getState();
-  EXPECT_TRUE(state == actionlib::SimpleClientGoalState::PREEMPTED ||
-              state == actionlib::SimpleClientGoalState::RECALLED)
-      << state.toString();
+  EXPECT_EQ(client.getState(), actionlib::SimpleClientGoalState::PREEMPTED)
+      << client.getState().toString();
+  EXPECT_NE(client.getResult()->message.find("cancelled"), std::string::npos)
+      << client.getResult()->message;
   // The node is free again afterwards.
   expectGoodPath(callPlan(goodRequest()), world().start[0], world().start[1]);
 }
