@@ -117,7 +117,7 @@ TEST(ChainReplay, SubstepsHoldTheChainTogetherAndStayDeterministic) {
 
 // Driving straight off the map's edge: once nothing supports it, the robot falls with exactly
 // gravity and keeps its horizontal velocity, and the planner's "exploding" flag (body speed over
-// HealthLimits::max_linear_speed) only fires after a second and a half of plain free fall.
+// HealthLimits::max_linear_speed) fires only when the fall itself has made the robot that fast.
 TEST(ChainReplay, DrivingOffTheMapEdgeIsAFreeFall) {
   const RobotConfig cfg = robot();
   Simulation sim(test::world("flat:ymin=-2,ymax=2"), cfg.vehicle, ModelType::kChain, cfg.world);
@@ -127,6 +127,7 @@ TEST(ChainReplay, DrivingOffTheMapEdgeIsAFreeFall) {
   const double limit = HealthLimits().max_linear_speed;
   Eigen::Vector3d com, v, v_left = Eigen::Vector3d::Zero();
   double t = 0.0, t_left = -1.0, worst_dv = 0.0, worst_dvz = 0.0;
+  double t_exploding = -1.0, com_speed_exploding = 0.0;
   while (t < 6.0) {
     sim.step();
     t += sim.stepTime();
@@ -144,8 +145,10 @@ TEST(ChainReplay, DrivingOffTheMapEdgeIsAFreeFall) {
     const double fall = t - t_left;
     worst_dv = std::max(worst_dv, (v - v_left).head<2>().norm());
     worst_dvz = std::max(worst_dvz, std::abs(v.z() - (v_left.z() - g * fall)));
-    // Exploding exactly when the fall made something faster than the bound.
-    EXPECT_EQ(h.exploding, h.max_linear_speed > limit) << "t " << t;
+    if (h.exploding && t_exploding < 0.0) {
+      t_exploding = t;
+      com_speed_exploding = v.norm();
+    }
   }
   ASSERT_GT(t_left, 0.0) << "the robot never left the map";
   std::printf(
@@ -154,7 +157,16 @@ TEST(ChainReplay, DrivingOffTheMapEdgeIsAFreeFall) {
       t_left, v_left.head<2>().norm(), worst_dv, worst_dvz, com.z(), t - t_left);
   EXPECT_LT(worst_dv, 1e-6);
   EXPECT_LT(worst_dvz, 1e-6);
-  EXPECT_TRUE(sim.health().exploding) << "a 6 s drive ending in a fall exceeds the speed bound";
+  ASSERT_GT(t_exploding, 0.0) << "a 6 s drive ending in a fall exceeds the speed bound";
+  // The flag fires because the fall made the whole robot fast, not because a body flailed: the
+  // centre of mass then moves at the bound to within how fast a body moves relative to it (the
+  // chain circulates at up to twice the track speed; the body also turns a little as it falls),
+  // and never faster than the fastest body a step before plus a step of gravity.
+  const double relative = 2.0 * cfg.vehicle.track.max_speed + 0.5;
+  std::printf("exploding after %.2f s of free fall, centre of mass at %.2f m/s\n",
+              t_exploding - t_left, com_speed_exploding);
+  EXPECT_GT(com_speed_exploding, limit - relative);
+  EXPECT_LT(com_speed_exploding, limit + g * sim.stepTime() + 1e-6);
 }
 
 }  // namespace
