@@ -136,7 +136,9 @@ TEST(RobustnessCli, EmptyAndGiganticOctreeFilesAreTypedErrors) {
 }
 
 TEST(RobustnessCli, TheTreeCapStopsThePlanWithItsStatus) {
-  const std::string yaml = writeFile("cap.yaml", "planner:\n  max_tree_states: 40\n");
+  // Below what any solution holds (a path to the goal 5 m away crosses at least 18 of
+  // KPIECE1's 0.25 m cells, one state each).
+  const std::string yaml = writeFile("cap.yaml", "planner:\n  max_tree_states: 10\n");
   const std::string out = tmp("cap_out");
   const CliRun run = runCli(std::string(kPlan) + "--planner-config " + yaml + " --out " + out);
   EXPECT_EQ(run.exit_code, 1) << run.err;  // approximate_solution or timeout
@@ -146,7 +148,7 @@ TEST(RobustnessCli, TheTreeCapStopsThePlanWithItsStatus) {
   EXPECT_NE(j["message"].get<std::string>().find("max_tree_states"), std::string::npos)
       << j["message"];
   // Checked between expansions: the last may add up to max_control_steps (20) states past it.
-  EXPECT_LE(j["tree_states"].get<int>(), 40 + 20);
+  EXPECT_LE(j["tree_states"].get<int>(), 10 + 20);
   EXPECT_NE(run.err.find("max_tree_states"), std::string::npos) << run.err;
   std::system(("rm -rf " + out + " " + yaml).c_str());
 }

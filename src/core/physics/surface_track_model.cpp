@@ -108,7 +108,9 @@ void SurfaceTrackModel::prepareStep() {
           }
         }
         if (same) {
-          same->geom.depth = std::max(same->geom.depth, c.depth);
+          // The mean depth: k rows of compliance c with targets b_i solve as one row of c / k
+          // with the mean target (their sum J v + (c / k) sum(lambda) = mean(b) is the same).
+          same->geom.depth += (c.depth - same->geom.depth) / (same->copies + 1);
           ++same->copies;
         } else {
           merged_.push_back({c, 1});

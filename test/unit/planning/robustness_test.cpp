@@ -194,7 +194,9 @@ TEST(TreeCap, StopsPlanningWithAStatusAndThePlannerStaysUsable) {
   const LoadedScenario sc = loadScenario("step");
   TrackedPlanner planner(sc.map, test::shippedRobot(), test::shippedTraversability());
   PlanRequest r = stepRequest(sc);
-  r.settings.max_tree_states = 60;
+  // Below what any solution holds: KPIECE1 ends a motion at each of its 0.25 m cells, so a
+  // path to the goal 4.5-5 m away is at least 18 states.
+  r.settings.max_tree_states = 10;
   r.settings.time_limit = 30.0;
   const auto t0 = Clock::now();
   const PlanResult capped = planner.plan(r);
