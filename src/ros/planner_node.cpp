@@ -31,13 +31,13 @@ bool sameMap(const tracked_planner::Octomap& a, const tracked_planner::Octomap& 
   return a.data == b.data && a.binary == b.binary && a.resolution == b.resolution && a.id == b.id;
 }
 
-// An all-zero quaternion (a request that left orientation out) means "no rotation".
 // An all-zero (unset), tiny or non-finite quaternion gives no orientation.
 bool givesOrientation(const geometry_msgs::Quaternion& q) {
   const double n = std::sqrt(q.x * q.x + q.y * q.y + q.z * q.z + q.w * q.w);
   return std::isfinite(n) && n >= 1e-9;
 }
 
+// A quaternion that gives no orientation (a request that left it out) means "no rotation".
 geometry_msgs::Quaternion sanitised(const geometry_msgs::Quaternion& q) {
   geometry_msgs::Quaternion out = q;
   if (!givesOrientation(q)) {

@@ -30,9 +30,9 @@ Simulation::Simulation(std::shared_ptr<const octomap::OcTree> map, const Vehicle
   validateWorldSettings(settings_);
   // The chain may integrate in substeps: its world (and so its planar rows, tensioner and drive
   // ramp, which read the world's step) runs at step / chain_substeps.
-  WorldSettings ode_settings = settings_;
-  if (model == ModelType::kChain) ode_settings.step = settings_.step / settings_.chain_substeps;
   substeps_ = model == ModelType::kChain ? settings_.chain_substeps : 1;
+  WorldSettings ode_settings = settings_;
+  ode_settings.step = settings_.step / substeps_;
   world_ = std::make_unique<OdeWorld>(ode_settings);
   terrain_ = std::make_unique<OctreeTerrain>(std::move(map), world_->space());
   terrain_->setMaxContacts(settings_.max_contacts_per_geom);
