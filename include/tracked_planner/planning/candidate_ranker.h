@@ -27,6 +27,12 @@ struct SearchStats {
 /// step, as SpaceInformation::propagateWhileValid does, so every candidate is a real simulated
 /// motion), rank the outcomes by h at their ground-contact point, keep the best.
 ///
+/// A candidate that turns invalid is cut back to `failure_backoff` steps before its first
+/// invalid state (dropped if that leaves less than the minimum duration): its last valid states
+/// are already committed to the failure, and they would otherwise win the ranking, since the
+/// motions that get farthest before failing (at a step too high to climb head-on, the robot
+/// rears up over the edge and flips) end nearest the goal.
+///
 /// Controls and durations are drawn on the calling thread, so the choice depends only on the
 /// seed; the k simulations may run on several workers. Unknown h ranks after every finite h;
 /// when no candidate has a finite h the first valid one is kept (plain random exploration).
@@ -39,26 +45,21 @@ class CandidateRanker {
   CandidateRanker(const ompl::control::SpaceInformation* si, const PhysicsStateSpace* space,
                   const ompl::control::StatePropagator* physics, ReplayPropagator* replay,
                   std::shared_ptr<const traversability::Heuristic> heuristic, int k,
-                  std::shared_ptr<WorkerPool> workers, std::shared_ptr<SearchStats> stats);
+                  unsigned failure_backoff, std::shared_ptr<WorkerPool> workers,
+                  std::shared_ptr<SearchStats> stats);
   ~CandidateRanker();
   CandidateRanker(const CandidateRanker&) = delete;
   CandidateRanker& operator=(const CandidateRanker&) = delete;
 
-  /// @brief What choose() picked: the sampled duration and how many of its steps stayed valid
-  /// (both in propagation steps; valid_steps = 0 when no candidate lasted the minimum).
-  struct Choice {
-    unsigned duration = 0;
-    unsigned valid_steps = 0;
-  };
-
-  /// @brief The best candidate from `source`: its control into `control`, its final valid
-  /// state into `dest` if not null.
-  Choice choose(const ompl::base::State* source, ompl::control::Control* control,
-                ompl::base::State* dest);
+  /// @brief The best candidate from `source`: its control into `control`, its final kept
+  /// state into `dest` if not null. Returns how many propagation steps of it are kept (all
+  /// valid), 0 when no candidate kept the minimum duration.
+  unsigned choose(const ompl::base::State* source, ompl::control::Control* control,
+                  ompl::base::State* dest);
 
  private:
   /// Simulates candidate i for its duration; its states (the first invalid one included)
-  /// go to motions_[i], their count to simulated_[i]; returns how many stayed valid.
+  /// go to motions_[i]; returns how many of them it keeps (see the class comment).
   unsigned simulate(std::size_t i, const ompl::base::State* source);
 
   const ompl::control::SpaceInformation* si_;
@@ -69,12 +70,12 @@ class CandidateRanker {
   std::shared_ptr<WorkerPool> workers_;
   std::shared_ptr<SearchStats> stats_;
   ompl::control::ControlSamplerPtr sampler_;
+  const unsigned failure_backoff_;
   ompl::RNG rng_;
   std::vector<ompl::control::Control*> controls_;
   std::vector<std::vector<ompl::base::State*>> motions_;  ///< one state per propagation step
   std::vector<unsigned> durations_;
-  std::vector<unsigned> valid_steps_;
-  std::vector<std::size_t> simulated_;
+  std::vector<unsigned> kept_steps_;
   std::vector<double> scores_;
 };
 

@@ -21,8 +21,12 @@ struct PlannerSettings {
   double propagation_step = 0.1;         ///< s of simulation per OMPL propagation step
   int min_control_steps = 5;             ///< shortest control, in propagation steps
   int max_control_steps = 20;            ///< longest control, in propagation steps
-  int workers = 1;                       ///< threads propagating the k candidates (1 or more)
-  double max_roll_deg = 45.0;            ///< rollover limit for valid states
+  /// A heuristic candidate that turns invalid keeps only its states up to this many propagation
+  /// steps before the first invalid one: the last ones are already committed to the failure (a
+  /// rollover under way cannot be stopped in one step), and the tree would only fail from them.
+  int failure_backoff_steps = 10;
+  int workers = 1;             ///< threads propagating the k candidates (1 or more)
+  double max_roll_deg = 45.0;  ///< rollover limit for valid states
   double max_pitch_deg = 50.0;
   bool reject_chassis_contact = true;    ///< chassis touching the terrain invalidates a state
   double map_margin = 0.5;               ///< m the chassis may leave the map's x/y bounds

@@ -9,7 +9,7 @@ CandidateRanker::CandidateRanker(const ompl::control::SpaceInformation* si,
                                  const ompl::control::StatePropagator* physics,
                                  ReplayPropagator* replay,
                                  std::shared_ptr<const traversability::Heuristic> heuristic, int k,
-                                 std::shared_ptr<WorkerPool> workers,
+                                 unsigned failure_backoff, std::shared_ptr<WorkerPool> workers,
                                  std::shared_ptr<SearchStats> stats)
     : si_(si),
       space_(space),
@@ -19,10 +19,10 @@ CandidateRanker::CandidateRanker(const ompl::control::SpaceInformation* si,
       workers_(std::move(workers)),
       stats_(std::move(stats)),
       sampler_(si->getControlSpace()->allocDefaultControlSampler()),
+      failure_backoff_(failure_backoff),
       motions_(static_cast<std::size_t>(k)),
       durations_(static_cast<std::size_t>(k)),
-      valid_steps_(static_cast<std::size_t>(k)),
-      simulated_(static_cast<std::size_t>(k)),
+      kept_steps_(static_cast<std::size_t>(k)),
       scores_(static_cast<std::size_t>(k)) {
   for (auto& motion : motions_) {
     controls_.push_back(si_->allocControl());
@@ -43,20 +43,19 @@ unsigned CandidateRanker::simulate(std::size_t i, const ompl::base::State* sourc
   const double dt = si_->getPropagationStepSize();
   std::vector<ompl::base::State*>& motion = motions_[i];
   const ompl::base::State* from = source;
-  unsigned valid = 0;
-  simulated_[i] = 0;
-  while (valid < durations_[i]) {
+  for (unsigned valid = 0; valid < durations_[i]; ++valid) {
     physics_->propagate(from, controls_[i], dt, motion[valid]);
-    simulated_[i] = valid + 1;
-    if (!si_->isValid(motion[valid])) break;
-    from = motion[valid++];
+    if (!si_->isValid(motion[valid])) {
+      return valid >= failure_backoff_ + si_->getMinControlDuration() ? valid - failure_backoff_
+                                                                      : 0;
+    }
+    from = motion[valid];
   }
-  return valid;
+  return durations_[i];
 }
 
-CandidateRanker::Choice CandidateRanker::choose(const ompl::base::State* source,
-                                                ompl::control::Control* control,
-                                                ompl::base::State* dest) {
+unsigned CandidateRanker::choose(const ompl::base::State* source, ompl::control::Control* control,
+                                 ompl::base::State* dest) {
   if (replay_ != nullptr) replay_->forget();  // its states are about to be overwritten
   const std::size_t k = controls_.size();
   const unsigned min_steps = si_->getMinControlDuration();
@@ -67,9 +66,9 @@ CandidateRanker::Choice CandidateRanker::choose(const ompl::base::State* source,
         rng_.uniformInt(static_cast<int>(min_steps), static_cast<int>(max_steps)));
   }
   workers_->parallelFor(k, [&](std::size_t i) {
-    valid_steps_[i] = simulate(i, source);
-    scores_[i] = valid_steps_[i] >= min_steps
-                     ? heuristic_->h(space_->contactPoint(motions_[i][valid_steps_[i] - 1]))
+    kept_steps_[i] = simulate(i, source);
+    scores_[i] = kept_steps_[i] >= min_steps
+                     ? heuristic_->h(space_->contactPoint(motions_[i][kept_steps_[i] - 1]))
                      : std::numeric_limits<double>::quiet_NaN();
   });
   ++stats_->expansions;
@@ -77,7 +76,7 @@ CandidateRanker::Choice CandidateRanker::choose(const ompl::base::State* source,
   // Lowest finite h wins; then any candidate that lasted long enough; ties keep the first.
   std::size_t best = k;
   for (std::size_t i = 0; i < k; ++i) {
-    if (valid_steps_[i] < min_steps) continue;
+    if (kept_steps_[i] < min_steps) continue;
     if (best == k) {
       best = i;
       continue;
@@ -86,15 +85,16 @@ CandidateRanker::Choice CandidateRanker::choose(const ompl::base::State* source,
     const double b = scores_[best];
     if (std::isfinite(s) && (!std::isfinite(b) || s < b)) best = i;
   }
-  if (best == k) return {};
+  if (best == k) return 0;
+  const unsigned steps = kept_steps_[best];
   si_->copyControl(control, controls_[best]);
-  if (dest != nullptr) si_->copyState(dest, motions_[best][valid_steps_[best] - 1]);
-  if (replay_ != nullptr) replay_->record(source, control, motions_[best], simulated_[best]);
+  if (dest != nullptr) si_->copyState(dest, motions_[best][steps - 1]);
+  if (replay_ != nullptr) replay_->record(source, control, motions_[best], steps);
   const double h = scores_[best];
   double seen = stats_->best_h.load();
   while (std::isfinite(h) && h < seen && !stats_->best_h.compare_exchange_weak(seen, h)) {
   }
-  return {durations_[best], valid_steps_[best]};
+  return steps;
 }
 
 }  // namespace tracked_planner::planning

@@ -15,13 +15,9 @@ void HeuristicControlSampler::sample(ompl::control::Control* control) {
 void HeuristicControlSampler::sampleNext(ompl::control::Control* control,
                                          const ompl::control::Control* /*previous*/,
                                          const ompl::base::State* state) {
-  const CandidateRanker::Choice choice = ranker_->choose(state, control, nullptr);
-  if (choice.valid_steps == 0) {
-    uniform_->sample(control);  // every candidate failed: the planner will record a failure
-    chosen_steps_ = 0;
-    return;
-  }
-  chosen_steps_ = choice.duration;
+  chosen_steps_ = ranker_->choose(state, control, nullptr);
+  // Every candidate failed: a uniform control, which the planner will record as a failure.
+  if (chosen_steps_ == 0) uniform_->sample(control);
 }
 
 unsigned int HeuristicControlSampler::sampleStepCount(unsigned int min_steps,
@@ -38,7 +34,7 @@ HeuristicDirectedControlSampler::HeuristicDirectedControlSampler(
 unsigned int HeuristicDirectedControlSampler::sampleTo(ompl::control::Control* control,
                                                        const ompl::base::State* source,
                                                        ompl::base::State* dest) {
-  return ranker_->choose(source, control, dest).valid_steps;
+  return ranker_->choose(source, control, dest);
 }
 
 unsigned int HeuristicDirectedControlSampler::sampleTo(ompl::control::Control* control,

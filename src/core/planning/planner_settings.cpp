@@ -38,6 +38,7 @@ void validate(const PlannerSettings& s) {
   if (s.min_control_steps < 1 || s.max_control_steps < s.min_control_steps) {
     bad("control steps need 1 <= min_control_steps <= max_control_steps");
   }
+  if (s.failure_backoff_steps < 0) bad("failure_backoff_steps must be >= 0");
   if (s.workers < 1 || s.workers > 64) bad("workers must be in [1, 64]");
   requirePositive(s.max_roll_deg, "max_roll_deg");
   requirePositive(s.max_pitch_deg, "max_pitch_deg");
@@ -82,6 +83,8 @@ PlannerSettings loadPlannerSettings(const std::string& path) {
         s.min_control_steps = v.as<int>();
       else if (key == "max_control_steps")
         s.max_control_steps = v.as<int>();
+      else if (key == "failure_backoff_steps")
+        s.failure_backoff_steps = v.as<int>();
       else if (key == "workers")
         s.workers = v.as<int>();
       else if (key == "max_roll_deg")

@@ -146,9 +146,9 @@ PlanResult TrackedPlanner::planOrThrow(const PlanRequest& request, const PlanCal
   std::unique_ptr<CandidateRanker> ranker;
   if (s.use_heuristic) {
     auto workers = std::make_shared<WorkerPool>(s.workers);
-    ranker =
-        std::make_unique<CandidateRanker>(si.get(), space.get(), propagator.get(), replay.get(),
-                                          heuristic, s.controls_per_step, workers, stats);
+    ranker = std::make_unique<CandidateRanker>(
+        si.get(), space.get(), propagator.get(), replay.get(), heuristic, s.controls_per_step,
+        static_cast<unsigned>(s.failure_backoff_steps), workers, stats);
     cspace->setControlSamplerAllocator([r = ranker.get()](const oc::ControlSpace* cs) {
       return std::make_shared<HeuristicControlSampler>(cs, r);
     });

@@ -33,6 +33,7 @@ TEST(PlannerSettings, ImpossibleValuesAreRejected) {
   expectBad([](PlannerSettings& s) { s.time_limit = std::nan(""); });
   expectBad([](PlannerSettings& s) { s.goal_radius = 0.0; });
   expectBad([](PlannerSettings& s) { s.min_control_steps = 10, s.max_control_steps = 5; });
+  expectBad([](PlannerSettings& s) { s.failure_backoff_steps = -1; });
   expectBad([](PlannerSettings& s) { s.workers = 0; });
 }
 
@@ -40,10 +41,12 @@ TEST(PlannerSettings, UnknownYamlKeysAreRejected) {
   const std::string path = "/tmp/tracked_planner_planner_settings_test.yaml";
   std::ofstream(path) << "planner:\n  planner: rrt\n  bogus: 3\n";
   EXPECT_THROW(loadPlannerSettings(path), Error);
-  std::ofstream(path) << "planner:\n  planner: rrt\n  controls_per_step: 4\n";
+  std::ofstream(path)
+      << "planner:\n  planner: rrt\n  controls_per_step: 4\n  failure_backoff_steps: 3\n";
   const PlannerSettings s = loadPlannerSettings(path);
   EXPECT_EQ(s.planner, "rrt");
   EXPECT_EQ(s.controls_per_step, 4);
+  EXPECT_EQ(s.failure_backoff_steps, 3);
 }
 
 ompl::control::SpaceInformationPtr tinySpace() {

@@ -16,7 +16,8 @@
 namespace tracked_planner::test {
 
 /// @brief An OMPL control problem over the physical state on `flat`: the robot at the origin,
-/// the physics propagator, the validity checker, 0.1 s propagation steps.
+/// the physics propagator, the validity checker, 0.1 s propagation steps, chassis positions
+/// bounded by `bounds`.
 struct PropagationFixture {
   physics::RobotConfig robot = shippedRobot();
   std::shared_ptr<octomap::OcTree> map = terrain::makeBuiltinWorld("flat", 0.05).tree;
@@ -25,13 +26,13 @@ struct PropagationFixture {
   ompl::control::SpaceInformationPtr si;
   std::shared_ptr<planning::PhysicsPropagator> propagator;
 
-  explicit PropagationFixture(physics::ModelType model = physics::ModelType::kSurface) {
+  explicit PropagationFixture(physics::ModelType model = physics::ModelType::kSurface,
+                              const Eigen::AlignedBox3d& bounds = Eigen::AlignedBox3d(
+                                  Eigen::Vector3d(-3, -4, -1), Eigen::Vector3d(13, 4, 2))) {
     sim = std::make_unique<physics::Simulation>(map, robot.vehicle, model, robot.world);
     sim->placeRobot(0.0, 0.0, 0.0, 0.0);
-    space = std::make_shared<planning::PhysicsStateSpace>(
-        sim->snapshotSize(),
-        Eigen::AlignedBox3d(Eigen::Vector3d(-3, -4, -1), Eigen::Vector3d(13, 4, 2)),
-        robot.vehicle.groundOffset());
+    space = std::make_shared<planning::PhysicsStateSpace>(sim->snapshotSize(), bounds,
+                                                          robot.vehicle.groundOffset());
     auto cspace = std::make_shared<ompl::control::RealVectorControlSpace>(space, 2);
     ompl::base::RealVectorBounds b(2);
     b.setLow(-1.0);

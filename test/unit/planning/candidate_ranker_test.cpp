@@ -1,0 +1,100 @@
+#include <gtest/gtest.h>
+
+#include <map>
+#include <memory>
+
+#include "propagation_fixture.h"
+#include "tracked_planner/planning/candidate_ranker.h"
+#include "tracked_planner/traversability/heuristic.h"
+
+namespace tracked_planner::planning {
+namespace {
+namespace ob = ompl::base;
+namespace oc = ompl::control;
+
+constexpr unsigned kMinSteps = 2;
+constexpr unsigned kMaxSteps = 20;
+constexpr int kCalls = 200;
+
+// Full speed ahead towards a map bound 0.6 m in front of the robot: every candidate is the same
+// motion, only its duration (2-20 steps) differs, so its first invalid step is known.
+struct ForwardToTheBound {
+  test::PropagationFixture f{
+      physics::ModelType::kSurface,
+      Eigen::AlignedBox3d(Eigen::Vector3d(-3, -4, -1), Eigen::Vector3d(0.6, 4, 2))};
+  ob::ScopedState<> start = f.start();
+  std::shared_ptr<const traversability::Heuristic> heuristic;
+
+  ForwardToTheBound() {
+    ob::RealVectorBounds ahead(2);
+    ahead.setLow(1.0);
+    ahead.setHigh(1.0);
+    f.si->getControlSpace()->as<oc::RealVectorControlSpace>()->setBounds(ahead);
+    f.si->setMinMaxControlDuration(kMinSteps, kMaxSteps);
+    heuristic = std::make_shared<const traversability::Heuristic>(
+        traversability::TraversabilityGraph::build(*f.map, test::shippedTraversability()),
+        Eigen::Vector3d(5.0, 0.0, 0.0), 0.5);
+  }
+
+  // Valid steps of the motion before its first invalid state.
+  unsigned validSteps() {
+    oc::Control* u = f.si->allocControl();
+    u->as<oc::RealVectorControlSpace::ControlType>()->values[0] = 1.0;
+    u->as<oc::RealVectorControlSpace::ControlType>()->values[1] = 1.0;
+    ob::ScopedState<> from = start, to(f.space);
+    unsigned valid = 0;
+    for (; valid < 2 * kMaxSteps; ++valid) {
+      f.propagator->propagate(from.get(), u, 0.1, to.get());
+      if (!f.si->isValid(to.get())) break;
+      from = to;
+    }
+    f.si->freeControl(u);
+    return valid;
+  }
+
+  // How often each kept step count comes back from kCalls choices, one candidate each.
+  std::map<unsigned, int> keptSteps(unsigned backoff) {
+    CandidateRanker ranker(f.si.get(), f.space.get(), f.propagator.get(), nullptr, heuristic, 1,
+                           backoff, std::make_shared<WorkerPool>(1),
+                           std::make_shared<SearchStats>());
+    oc::Control* u = f.si->allocControl();
+    std::map<unsigned, int> counts;
+    for (int i = 0; i < kCalls; ++i)
+      ++counts[ranker.choose(start.get(), u, nullptr)];
+    f.si->freeControl(u);
+    return counts;
+  }
+};
+
+TEST(CandidateRanker, ACandidateThatTurnsInvalidIsCutBackBeforeItsFailure) {
+  ForwardToTheBound w;
+  const unsigned failure = w.validSteps();  // the bound is reached within the longest control
+  ASSERT_GE(failure, 8u);
+  ASSERT_LT(failure, kMaxSteps - 4);
+  // Durations are uniform in [2, 20]: those past the failure (over a quarter of them) are cut;
+  // the others come back whole, each duration 1/19 of the time (about 11 of 200).
+  const auto count = [](const std::map<unsigned, int>& c, unsigned steps) {
+    return c.count(steps) ? c.at(steps) : 0;
+  };
+
+  // Without a back-off a cut candidate keeps every valid state, up to the bound.
+  const std::map<unsigned, int> whole = w.keptSteps(0);
+  EXPECT_LE(whole.rbegin()->first, failure);
+  EXPECT_GE(count(whole, failure), 50);
+
+  // With one, it stops that many steps earlier, and nothing closer to the failure is common.
+  const unsigned backoff = 4;
+  const std::map<unsigned, int> cut = w.keptSteps(backoff);
+  EXPECT_LE(cut.rbegin()->first, failure);
+  EXPECT_GE(count(cut, failure - backoff), 50);
+  for (unsigned s = failure - backoff + 1; s <= failure; ++s)
+    EXPECT_LE(count(cut, s), 30) << s << " steps";
+
+  // A cut that leaves less than the minimum duration drops the candidate.
+  const std::map<unsigned, int> dropped = w.keptSteps(failure - 1);
+  EXPECT_GE(count(dropped, 0), 50);
+  EXPECT_EQ(count(dropped, 1), 0);
+}
+
+}  // namespace
+}  // namespace tracked_planner::planning
