@@ -89,15 +89,23 @@ rviz-snapshot: build deps-viewer
 	@mkdir -p $(ROOT)/demo_out
 	@$(SETUP) && bash $(ROOT)/scripts/rviz_snapshot.sh $(ROOT)/demo_out/rviz.png
 
-# Planner benchmark (planner issue): heuristic k = 8 against OMPL's sampler, side by side.
-BENCH_PLANNER_ARGS ?= --scenarios step,stairs --planners kpiece --k none,8 --models surface \
-                      --seeds 5 --time-limit 60 --no-chain-check
+# Planner benchmark (planner issue): heuristic k = 8 (on 1 and on 2 workers) against OMPL's
+# sampler, side by side: the issue's five seeds on step and stairs, then twenty on step, whose
+# per-seed times spread over two orders of magnitude (about 25 minutes in all).
+BENCH_PLANNER_ARGS ?= --planners kpiece --k none,8 --workers 1,2 --models surface \
+                      --time-limit 60 --no-chain-check
 bench-planner: build
 	@mkdir -p $(ROOT)/bench
-	$(CLI) bench $(BENCH_PLANNER_ARGS) --out $(ROOT)/bench/planner_results.json
+	$(CLI) bench --scenarios step,stairs --seeds 5 $(BENCH_PLANNER_ARGS) \
+	  --out $(ROOT)/bench/planner_results.json
 	/usr/bin/python3 $(ROOT)/scripts/bench_report.py $(ROOT)/bench/planner_results.json \
 	  --markdown $(ROOT)/bench/RESULTS.md --section planner \
 	  --title "Planner: heuristic-guided KPIECE1 against OMPL's own sampler"
+	$(CLI) bench --scenarios step --seeds 20 $(BENCH_PLANNER_ARGS) \
+	  --out $(ROOT)/bench/planner_step20_results.json
+	/usr/bin/python3 $(ROOT)/scripts/bench_report.py $(ROOT)/bench/planner_step20_results.json \
+	  --markdown $(ROOT)/bench/RESULTS.md --section planner20 \
+	  --title "Planner on step, 20 seeds: heuristic-guided KPIECE1 against OMPL's own sampler"
 
 # The side-by-side benchmark matrix (issue 7): every run a real plan in its own process, raw
 # JSON in bench/*.json, tables in bench/RESULTS.md (with the command), plots in bench/*.png.
