@@ -20,9 +20,7 @@ unsigned PhysicsPropagator::flagsOf(const physics::Simulation& sim,
   if (h.non_finite) flags |= kFlagNonFinite;
   if (h.exploding) flags |= kFlagExploding;
   if (h.chassis_contact) flags |= kFlagChassisContact;
-  if (h.max_planar_error > limits.max_planar_error || h.max_hinge_error > limits.max_hinge_error) {
-    flags |= kFlagConstraint;
-  }
+  if (h.planarBroken(limits) || h.hingeBroken(limits)) flags |= kFlagConstraint;
   return flags;
 }
 

@@ -41,13 +41,13 @@ std::string unhealthyReason(const physics::Simulation& sim, const ValidationChec
         << h.max_angular_speed << " rad/s over the physical bound)";
     return why.str();
   }
-  if (h.max_planar_error > bound.max_planar_error) {
+  if (h.planarBroken(bound)) {
     std::ostringstream why;
     why << "a track link is " << h.max_planar_error << " m off its track plane (bound "
         << bound.max_planar_error << " m)";
     return why.str();
   }
-  if (h.max_hinge_error > bound.max_hinge_error) {
+  if (h.hingeBroken(bound)) {
     std::ostringstream why;
     why << "a chain hinge opened by " << h.max_hinge_error << " m (bound " << bound.max_hinge_error
         << " m)";
