@@ -68,11 +68,12 @@ struct ForwardToTheBound {
 
 TEST(CandidateRanker, ACandidateThatTurnsInvalidIsCutBackBeforeItsFailure) {
   ForwardToTheBound w;
-  const unsigned failure = w.validSteps();  // the bound is reached within the longest control
-  ASSERT_GE(failure, 8u);
-  ASSERT_LT(failure, kMaxSteps - 4);
-  // Durations are uniform in [2, 20]: those past the failure (over a quarter of them) are cut;
-  // the others come back whole, each duration 1/19 of the time (about 11 of 200).
+  const unsigned failure = w.validSteps();  // 8 steps (0.8 s) on this robot
+  ASSERT_GE(failure, 6u);
+  ASSERT_LE(failure, 10u);
+  // Durations are uniform in [2, 20]: those past the failure (over half of them, 105 or more
+  // of 200 expected) are cut; the others come back whole, each duration 1/19 of the time
+  // (about 11 of 200).
   const auto count = [](const std::map<unsigned, int>& c, unsigned steps) {
     return c.count(steps) ? c.at(steps) : 0;
   };
