@@ -11,7 +11,7 @@ planner:
   propagation_step: 0.1      # s of simulation per OMPL propagation step
   min_control_steps: 5       # shortest control (propagation steps)
   max_control_steps: 20      # longest control (propagation steps)
-  failure_backoff_steps: 10  # a candidate that turns invalid keeps its states up to this many steps before it
+  failure_backoff_steps: 10  # a failing candidate is cut back this many steps before its first invalid state
   workers: 1                 # threads simulating the k candidates
   max_roll_deg: 45.0
   max_pitch_deg: 50.0
