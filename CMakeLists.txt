@@ -80,7 +80,7 @@ function(tp_module name)
 endfunction()
 
 set(TP_MODULES "")
-tp_module(common)
+tp_module(common yaml-cpp)
 tp_module(terrain tp_common ${OCTOMAP_LIBRARIES} ${PCL_COMMON_LIBRARIES} ${PCL_IO_LIBRARIES}
           ${PCL_FILTERS_LIBRARIES})
 tp_module(traversability tp_terrain ${PCL_FEATURES_LIBRARIES} ${PCL_KDTREE_LIBRARIES}
@@ -120,7 +120,7 @@ target_link_libraries(tracked_planner_cli tracked_planner_core CLI11::CLI11
 # ---------------------------------------------------------------------------------------------
 # Tests: one gtest executable per core module (test/unit/NAME/*.cpp), rostests in test/ros.
 if(CATKIN_ENABLE_TESTING)
-  foreach(module terrain traversability physics planning)
+  foreach(module common terrain traversability physics planning)
     file(GLOB test_srcs CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/test/unit/${module}/*.cpp)
     if(test_srcs AND TARGET tp_${module})
       catkin_add_gtest(test_${module} ${test_srcs} WORKING_DIRECTORY ${TP_REPO_DIR})

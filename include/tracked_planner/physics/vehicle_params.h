@@ -62,7 +62,7 @@ struct VehicleParams {
 
 /// @brief Throws Error(kInvalidInput) naming the first bad parameter (zero elements, negative
 /// radius, elements longer than the pitch or the wheel circumference, ...).
-void validateVehicleParams(const VehicleParams& params);
+void validate(const VehicleParams& params);
 
 /// @brief Text name of a wheel role ("sprocket", "idler", "road_wheel").
 std::string toString(WheelRole role);

@@ -52,6 +52,6 @@ struct WorldSettings {
 };
 
 /// @brief Throws Error(kInvalidInput) naming the first bad value.
-void validateWorldSettings(const WorldSettings& settings);
+void validate(const WorldSettings& settings);
 
 }  // namespace tracked_planner::physics

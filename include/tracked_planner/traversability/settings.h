@@ -80,10 +80,10 @@ struct TraversabilitySettings {
   double lookup_max_distance = 0.5;
   /// @brief A goal is snapped to the nearest traversable vertex within this distance.
   double goal_snap_tolerance = 0.5;
-
-  /// @brief Throws Error(kInvalidInput) naming the first bad value.
-  void validate() const;
 };
+
+/// @brief Throws Error(kInvalidInput) naming the first bad value.
+void validate(const TraversabilitySettings& settings);
 
 /// @brief Reads settings from a YAML node (missing keys keep their defaults, unknown keys are
 /// rejected) and validates them; throws Error(kInvalidInput).

@@ -10,7 +10,7 @@
 namespace tracked_planner::physics {
 
 OdeWorld::OdeWorld(const WorldSettings& settings) : settings_(settings) {
-  validateWorldSettings(settings_);
+  validate(settings_);
   ensureOdeThread();
   world_ = dWorldCreate();
   // ODE steps a world without its own threading implementation on one process-wide default

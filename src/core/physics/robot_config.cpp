@@ -2,13 +2,12 @@
 
 #include <cmath>
 #include <filesystem>
-#include <map>
-#include <set>
 
 #include <urdf_parser/urdf_parser.h>
 #include <yaml-cpp/yaml.h>
 
 #include "tracked_planner/common/status.h"
+#include "tracked_planner/common/yaml_fields.h"
 
 namespace tracked_planner::physics {
 namespace {
@@ -17,48 +16,98 @@ namespace {
   throw Error(Status::kInvalidInput, what);
 }
 
-// Reads the keys of a YAML mapping into fields, rejecting unknown keys and wrong types.
-class Reader {
- public:
-  Reader(const YAML::Node& node, std::string where) : node_(node), where_(std::move(where)) {
-    if (node_ && !node_.IsMap()) fail(where_ + " must be a mapping");
-  }
-  template <typename T>
-  void get(const std::string& key, T* value) {
-    known_.insert(key);
-    if (!node_ || !node_[key]) return;
-    try {
-      *value = node_[key].as<T>();
-    } catch (const YAML::Exception&) {
-      fail(where_ + "." + key + " has the wrong type");
-    }
-  }
-  YAML::Node child(const std::string& key) {
-    known_.insert(key);
-    return node_ ? node_[key] : YAML::Node();
-  }
-  void finish() const {
-    if (!node_) return;
-    for (const auto& kv : node_) {
-      const std::string key = kv.first.as<std::string>();
-      if (!known_.count(key)) fail("unknown key " + where_ + "." + key);
-    }
-  }
+const YamlFields<ContactMaterial>& materialFields() {
+  using M = ContactMaterial;
+  static const YamlFields<M> table = [] {
+    YamlFields<M> f;
+    f.add("mu", &M::mu);
+    f.add("mu2", &M::mu2);
+    f.add("soft_erp", &M::soft_erp);
+    f.add("soft_cfm", &M::soft_cfm);
+    f.add("slip1", &M::slip1);
+    return f;
+  }();
+  return table;
+}
 
- private:
-  YAML::Node node_;
-  std::string where_;
-  std::set<std::string> known_;
+// The world.materials section: one ContactMaterial per pair of surfaces.
+const YamlFields<WorldSettings>& materialsFields() {
+  using W = WorldSettings;
+  static const YamlFields<W> table = [] {
+    YamlFields<W> f;
+    f.addSection("track_terrain", materialFields(), [](W& w) { return &w.track_terrain; });
+    f.addSection("wheel_track", materialFields(), [](W& w) { return &w.wheel_track; });
+    f.addSection("sprocket_link", materialFields(), [](W& w) { return &w.sprocket_link; });
+    f.addSection("chassis_terrain", materialFields(), [](W& w) { return &w.chassis_terrain; });
+    f.addSection("default", materialFields(), [](W& w) { return &w.default_material; });
+    return f;
+  }();
+  return table;
+}
+
+const YamlFields<WorldSettings>& worldFields() {
+  using W = WorldSettings;
+  static const YamlFields<W> table = [] {
+    YamlFields<W> f;
+    f.add("step", &W::step);
+    f.add("iterations", &W::iterations);
+    f.add("surface_iterations", &W::surface_iterations);
+    f.add("chain_substeps", &W::chain_substeps);
+    f.add("erp", &W::erp);
+    f.add("cfm", &W::cfm);
+    f.add("gravity", &W::gravity);
+    f.add("surface_layer", &W::surface_layer);
+    f.add("max_correcting_vel", &W::max_correcting_vel);
+    f.add("max_contacts_per_geom", &W::max_contacts_per_geom);
+    f.add("settle_time", &W::settle_time);
+    f.add("deterministic", &W::deterministic);
+    f.add("belt_slip", &W::belt_slip);
+    f.addSection("materials", materialsFields(), [](W& w) { return &w; });
+    return f;
+  }();
+  return table;
+}
+
+const YamlFields<TrackParams>& trackFields() {
+  using T = TrackParams;
+  static const YamlFields<T> table = [] {
+    YamlFields<T> f;
+    f.add("element_count", &T::element_count);
+    f.add("element_length", &T::element_length);
+    f.add("element_thickness", &T::element_thickness);
+    f.add("grouser_height", &T::grouser_height);
+    f.add("grouser_thickness", &T::grouser_thickness);
+    f.add("width", &T::width);
+    f.add("element_mass", &T::element_mass);
+    f.add("track_body_mass", &T::track_body_mass);
+    f.add("max_speed", &T::max_speed);
+    f.add("max_torque", &T::max_torque);
+    f.add("max_acceleration", &T::max_acceleration);
+    f.add("max_backbend", &T::max_backbend);
+    f.add("tension", &T::tension);
+    f.add("tensioner_stiffness", &T::tensioner_stiffness);
+    f.add("tensioner_damping", &T::tensioner_damping);
+    return f;
+  }();
+  return table;
+}
+
+// The file's top level: the URDF it names and the sections.
+struct RobotYaml {
+  std::string urdf;
+  RobotConfig config;
 };
 
-void readMaterial(const YAML::Node& node, const std::string& where, ContactMaterial* m) {
-  Reader r(node, where);
-  r.get("mu", &m->mu);
-  r.get("mu2", &m->mu2);
-  r.get("soft_erp", &m->soft_erp);
-  r.get("soft_cfm", &m->soft_cfm);
-  r.get("slip1", &m->slip1);
-  r.finish();
+const YamlFields<RobotYaml>& robotFields() {
+  using R = RobotYaml;
+  static const YamlFields<R> table = [] {
+    YamlFields<R> f;
+    f.add("urdf", &R::urdf);
+    f.addSection("track", trackFields(), [](R& r) { return &r.config.vehicle.track; });
+    f.addSection("world", worldFields(), [](R& r) { return &r.config.world; });
+    return f;
+  }();
+  return table;
 }
 
 WheelRole roleOf(const std::string& name, bool* ok) {
@@ -141,69 +190,16 @@ void applyUrdf(const std::string& urdf_path, VehicleParams* vehicle) {
 }
 
 RobotConfig loadRobotConfig(const std::string& yaml_path, const std::string& urdf_path) {
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(yaml_path);
-  } catch (const YAML::Exception& e) {
-    fail("cannot read robot config " + yaml_path + ": " + e.what());
-  }
-  RobotConfig cfg;
-  Reader top(root, "robot");
-  std::string urdf_rel;
-  top.get("urdf", &urdf_rel);
-  {
-    Reader t(top.child("track"), "track");
-    TrackParams& p = cfg.vehicle.track;
-    t.get("element_count", &p.element_count);
-    t.get("element_length", &p.element_length);
-    t.get("element_thickness", &p.element_thickness);
-    t.get("grouser_height", &p.grouser_height);
-    t.get("grouser_thickness", &p.grouser_thickness);
-    t.get("width", &p.width);
-    t.get("element_mass", &p.element_mass);
-    t.get("track_body_mass", &p.track_body_mass);
-    t.get("max_speed", &p.max_speed);
-    t.get("max_torque", &p.max_torque);
-    t.get("max_acceleration", &p.max_acceleration);
-    t.get("max_backbend", &p.max_backbend);
-    t.get("tension", &p.tension);
-    t.get("tensioner_stiffness", &p.tensioner_stiffness);
-    t.get("tensioner_damping", &p.tensioner_damping);
-    t.finish();
-  }
-  {
-    Reader w(top.child("world"), "world");
-    WorldSettings& s = cfg.world;
-    w.get("step", &s.step);
-    w.get("iterations", &s.iterations);
-    w.get("surface_iterations", &s.surface_iterations);
-    w.get("chain_substeps", &s.chain_substeps);
-    w.get("erp", &s.erp);
-    w.get("cfm", &s.cfm);
-    w.get("gravity", &s.gravity);
-    w.get("surface_layer", &s.surface_layer);
-    w.get("max_correcting_vel", &s.max_correcting_vel);
-    w.get("max_contacts_per_geom", &s.max_contacts_per_geom);
-    w.get("settle_time", &s.settle_time);
-    w.get("deterministic", &s.deterministic);
-    w.get("belt_slip", &s.belt_slip);
-    Reader m(w.child("materials"), "world.materials");
-    readMaterial(m.child("track_terrain"), "world.materials.track_terrain", &s.track_terrain);
-    readMaterial(m.child("wheel_track"), "world.materials.wheel_track", &s.wheel_track);
-    readMaterial(m.child("sprocket_link"), "world.materials.sprocket_link", &s.sprocket_link);
-    readMaterial(m.child("chassis_terrain"), "world.materials.chassis_terrain", &s.chassis_terrain);
-    readMaterial(m.child("default"), "world.materials.default", &s.default_material);
-    m.finish();
-    w.finish();
-  }
-  top.finish();
+  RobotYaml file;
+  robotFields().read(loadYamlFile(yaml_path), "", yaml_path, &file);
+  RobotConfig& cfg = file.config;
   std::string urdf = urdf_path;
-  if (urdf.empty() && !urdf_rel.empty()) {
-    urdf = (std::filesystem::path(yaml_path).parent_path() / urdf_rel).lexically_normal().string();
+  if (urdf.empty() && !file.urdf.empty()) {
+    urdf = (std::filesystem::path(yaml_path).parent_path() / file.urdf).lexically_normal().string();
   }
   if (!urdf.empty()) applyUrdf(urdf, &cfg.vehicle);
-  validateVehicleParams(cfg.vehicle);
-  validateWorldSettings(cfg.world);
+  validate(cfg.vehicle);
+  validate(cfg.world);
   return cfg;
 }
 

@@ -26,8 +26,8 @@ Simulation::Simulation(std::shared_ptr<const octomap::OcTree> map, const Vehicle
                        ModelType model, const WorldSettings& world)
     : vehicle_(vehicle), settings_(world), model_type_(model) {
   if (!map) throw Error(Status::kInvalidInput, "simulation needs a map");
-  validateVehicleParams(vehicle_);
-  validateWorldSettings(settings_);
+  validate(vehicle_);
+  validate(settings_);
   // The chain may integrate in substeps: its world (and so its planar rows, tensioner and drive
   // ramp, which read the world's step) runs at step / chain_substeps.
   substeps_ = model == ModelType::kChain ? settings_.chain_substeps : 1;

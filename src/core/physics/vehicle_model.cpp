@@ -19,7 +19,7 @@ ModelType modelTypeFromString(const std::string& word) {
 
 VehicleModel::VehicleModel(OdeWorld& world, OctreeTerrain& terrain, const VehicleParams& params)
     : world_(world), terrain_(terrain), params_(params) {
-  validateVehicleParams(params_);
+  validate(params_);
   contact_buffer_.resize(64);
 }
 

@@ -58,7 +58,7 @@ double VehicleParams::trackHeight() const {
          2.0 * (pitchRadius() + 0.5 * track.element_thickness + track.grouser_height);
 }
 
-void validateVehicleParams(const VehicleParams& p) {
+void validate(const VehicleParams& p) {
   requirePositive(p.chassis_length, "chassis_length");
   requirePositive(p.chassis_width, "chassis_width");
   requirePositive(p.chassis_height, "chassis_height");

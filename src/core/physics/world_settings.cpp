@@ -23,7 +23,7 @@ void checkMaterial(const ContactMaterial& m, const std::string& name) {
 
 }  // namespace
 
-void validateWorldSettings(const WorldSettings& s) {
+void validate(const WorldSettings& s) {
   check(std::isfinite(s.step) && s.step > 0.0 && s.step <= 0.05, "step must be in (0, 0.05] s");
   check(s.iterations >= 1 && s.iterations <= 1000, "iterations must be in [1, 1000]");
   check(s.surface_iterations >= 1 && s.surface_iterations <= 1000,

@@ -6,6 +6,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include "tracked_planner/common/status.h"
+#include "tracked_planner/common/yaml_fields.h"
 
 namespace tracked_planner::planning {
 namespace {
@@ -47,68 +48,39 @@ void validate(const PlannerSettings& s) {
 }
 
 PlannerSettings loadPlannerSettings(const std::string& path) {
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(path);
-  } catch (const YAML::Exception& e) {
-    throw Error(Status::kInvalidInput, path + ": " + e.what());
-  }
+  using S = PlannerSettings;
+  static const YamlFields<S> fields = [] {
+    YamlFields<S> f;
+    f.add("planner", &S::planner);
+    f.add("controls_per_step", &S::controls_per_step);
+    f.add("use_heuristic", &S::use_heuristic);
+    f.add("model", [](const YAML::Node& v, S& s) {
+      s.model = physics::modelTypeFromString(v.as<std::string>());
+    });
+    f.add("time_limit", &S::time_limit);
+    f.add("seed", &S::seed);
+    f.add("goal_radius", &S::goal_radius);
+    f.add("goal_yaw_tolerance_deg", &S::goal_yaw_tolerance_deg);
+    f.add("propagation_step", &S::propagation_step);
+    f.add("min_control_steps", &S::min_control_steps);
+    f.add("max_control_steps", &S::max_control_steps);
+    f.add("failure_backoff_steps", &S::failure_backoff_steps);
+    f.add("workers", &S::workers);
+    f.add("max_roll_deg", &S::max_roll_deg);
+    f.add("max_pitch_deg", &S::max_pitch_deg);
+    f.add("reject_chassis_contact", &S::reject_chassis_contact);
+    f.add("map_margin", &S::map_margin);
+    f.add("max_tree_states", &S::max_tree_states);
+    f.add("stop_at_first_solution", &S::stop_at_first_solution);
+    // Names and values are checked against the planner's own ParamSet when it is built.
+    f.add("planner_params", [](const YAML::Node& v, S& s) {
+      for (const auto& p : v)
+        s.planner_params[p.first.as<std::string>()] = p.second.as<std::string>();
+    });
+    return f;
+  }();
   PlannerSettings s;
-  const YAML::Node node = root["planner"];
-  if (!node) return s;
-  if (!node.IsMap()) throw Error(Status::kInvalidInput, path + ": 'planner' must be a map");
-  for (const auto& item : node) {
-    const std::string key = item.first.as<std::string>();
-    const YAML::Node& v = item.second;
-    try {
-      if (key == "planner")
-        s.planner = v.as<std::string>();
-      else if (key == "controls_per_step")
-        s.controls_per_step = v.as<int>();
-      else if (key == "use_heuristic")
-        s.use_heuristic = v.as<bool>();
-      else if (key == "model")
-        s.model = physics::modelTypeFromString(v.as<std::string>());
-      else if (key == "time_limit")
-        s.time_limit = v.as<double>();
-      else if (key == "seed")
-        s.seed = v.as<std::uint32_t>();
-      else if (key == "goal_radius")
-        s.goal_radius = v.as<double>();
-      else if (key == "goal_yaw_tolerance_deg")
-        s.goal_yaw_tolerance_deg = v.as<double>();
-      else if (key == "propagation_step")
-        s.propagation_step = v.as<double>();
-      else if (key == "min_control_steps")
-        s.min_control_steps = v.as<int>();
-      else if (key == "max_control_steps")
-        s.max_control_steps = v.as<int>();
-      else if (key == "failure_backoff_steps")
-        s.failure_backoff_steps = v.as<int>();
-      else if (key == "workers")
-        s.workers = v.as<int>();
-      else if (key == "max_roll_deg")
-        s.max_roll_deg = v.as<double>();
-      else if (key == "max_pitch_deg")
-        s.max_pitch_deg = v.as<double>();
-      else if (key == "reject_chassis_contact")
-        s.reject_chassis_contact = v.as<bool>();
-      else if (key == "map_margin")
-        s.map_margin = v.as<double>();
-      else if (key == "max_tree_states")
-        s.max_tree_states = v.as<std::size_t>();
-      else if (key == "stop_at_first_solution")
-        s.stop_at_first_solution = v.as<bool>();
-      else if (key == "planner_params") {
-        for (const auto& p : v)
-          s.planner_params[p.first.as<std::string>()] = p.second.as<std::string>();
-      } else {
-        throw Error(Status::kInvalidInput, path + ": unknown key planner." + key);
-      }
-    } catch (const YAML::Exception& e) {
-      throw Error(Status::kInvalidInput, path + ": planner." + key + ": " + e.what());
-    }
-  }
+  fields.read(yamlSection(loadYamlFile(path), "planner", path), "planner", path, &s);
   validate(s);
   return s;
 }

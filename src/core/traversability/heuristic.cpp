@@ -19,7 +19,7 @@ double secondsSince(Clock::time_point t0) {
 
 std::shared_ptr<const TraversabilityGraph> TraversabilityGraph::build(
     const octomap::OcTree& tree, const TraversabilitySettings& settings) {
-  settings.validate();
+  validate(settings);
   std::shared_ptr<TraversabilityGraph> g(new TraversabilityGraph());
   g->settings_ = settings;
 

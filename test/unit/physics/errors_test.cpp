@@ -23,7 +23,7 @@ TEST(Errors, BadVehicleParameters) {
   auto bad = [](const std::function<void(VehicleParams&)>& edit) {
     VehicleParams p;
     edit(p);
-    expectStatus(Status::kInvalidInput, [&] { validateVehicleParams(p); });
+    expectStatus(Status::kInvalidInput, [&] { validate(p); });
     expectStatus(Status::kInvalidInput,
                  [&] { Simulation(test::world("flat"), p, ModelType::kChain); });
   };
@@ -35,13 +35,13 @@ TEST(Errors, BadVehicleParameters) {
   bad([](VehicleParams& p) { p.chassis_mass = std::nan(""); });
   bad([](VehicleParams& p) { p.wheels.pop_back(); });  // no idler
   bad([](VehicleParams& p) { p.track_y = 0.1; });      // tracks inside the chassis
-  EXPECT_NO_THROW(validateVehicleParams(VehicleParams()));
+  EXPECT_NO_THROW(validate(VehicleParams()));
 }
 
 TEST(Errors, BadWorldSettings) {
   WorldSettings s;
   s.step = 0.0;
-  expectStatus(Status::kInvalidInput, [&] { validateWorldSettings(s); });
+  expectStatus(Status::kInvalidInput, [&] { validate(s); });
   s = WorldSettings();
   s.track_terrain.mu = -1.0;
   expectStatus(Status::kInvalidInput,

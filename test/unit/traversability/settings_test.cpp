@@ -13,7 +13,7 @@ namespace tracked_planner::traversability {
 namespace {
 
 TEST(TraversabilitySettings, DefaultsAreValid) {
-  EXPECT_NO_THROW(TraversabilitySettings{}.validate());
+  EXPECT_NO_THROW(validate(TraversabilitySettings{}));
 }
 
 TEST(TraversabilitySettings, ConfigFileMatchesDefaults) {
