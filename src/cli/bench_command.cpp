@@ -74,11 +74,13 @@ std::vector<std::string> split(const std::string& text) {
   return items;
 }
 
-int positiveInt(const std::string& text, const std::string& what) {
+// One entry of a list flag, refused with the valid range like every numeric flag.
+int intInRange(const std::string& text, const std::string& what, int min, int max) {
   char* end = nullptr;
   const long v = std::strtol(text.c_str(), &end, 10);
-  if (end == text.c_str() || *end != '\0' || v < 1 || v > 4096) {
-    throw Error(Status::kInvalidInput, what + ": '" + text + "' is not a positive integer");
+  if (end == text.c_str() || *end != '\0' || v < min || v > max) {
+    throw Error(Status::kInvalidInput, what + " must be in [" + std::to_string(min) + ", " +
+                                           std::to_string(max) + "], got '" + text + "'");
   }
   return static_cast<int>(v);
 }
@@ -114,8 +116,9 @@ std::vector<Cell> matrixCells(const BenchArgs& a) {
       for (const auto& model : split(a.models)) {
         physics::modelTypeFromString(model);
         for (const auto& w : split(a.workers)) {
-          Cell c{planner, k == "none" ? 0 : positiveInt(k, "--k"), model,
-                 positiveInt(w, "--workers")};
+          // The planner settings' ranges (controls_per_step, workers).
+          Cell c{planner, k == "none" ? 0 : intInRange(k, "--k", 1, 1024), model,
+                 intInRange(w, "--workers", 1, 64)};
           // Workers split the k ranked candidates: nothing to split without a heuristic or
           // with a single candidate.
           if (c.workers > 1 && c.k < 2) continue;
@@ -309,7 +312,11 @@ void writeReport(const BenchArgs& a, const nlohmann::json& report) {
 
 void runBench(const BenchArgs& a, const std::string& command) {
   if (a.seeds < 1) throw Error(Status::kInvalidInput, "--seeds must be at least 1");
-  if (!(a.time_limit > 0.0)) throw Error(Status::kInvalidInput, "--time-limit must be positive");
+  seedFrom(a.first_seed, "--first-seed");
+  seedFrom(static_cast<long long>(a.first_seed) + a.seeds - 1, "--first-seed + --seeds - 1");
+  if (!(a.time_limit > 0.0 && a.time_limit <= 24 * 3600.0)) {
+    throw Error(Status::kInvalidInput, "--time-limit must be in (0, 86400] s");
+  }
   if (a.map_repeats < 0) throw Error(Status::kInvalidInput, "--map-repeats must be >= 0");
   const std::vector<Cell> cells = matrixCells(a);
   const BenchConfig config{physics::loadRobotConfig(a.robot_config),
@@ -421,17 +428,23 @@ void registerBenchCommand(CLI::App& app) {
                   "scan exists)")
       ->capture_default_str();
   cmd->add_option("--planners", a->planners, "kpiece,rrt,sst,est,pdst")->capture_default_str();
-  cmd->add_option("--k", a->ks, "controls per step; 'none' = no heuristic")->capture_default_str();
+  cmd->add_option("--k", a->ks, "controls per step, each in [1, 1024]; 'none' = no heuristic")
+      ->capture_default_str();
   cmd->add_option("--models", a->models, "surface,chain")->capture_default_str();
   cmd->add_option("--workers", a->workers,
-                  "worker counts propagating the k candidates (planner setting `workers`)")
+                  "worker counts propagating the k candidates (planner setting `workers`), each "
+                  "in [1, 64]")
       ->capture_default_str();
-  cmd->add_option("--seeds", a->seeds, "number of seeds per cell")->capture_default_str();
-  cmd->add_option("--first-seed", a->first_seed, "seeds run first-seed .. first-seed+seeds-1")
+  cmd->add_option("--seeds", a->seeds, "number of seeds per cell, at least 1")
       ->capture_default_str();
-  cmd->add_option("--time-limit", a->time_limit, "per plan (s)")->capture_default_str();
-  cmd->add_option("--map-repeats", a->map_repeats,
-                  "map pipeline (graph + cost-to-go) timings per scenario, each in a child")
+  cmd->add_option("--first-seed", a->first_seed,
+                  "seeds run first-seed .. first-seed+seeds-1, all in [1, 4294967295]")
+      ->capture_default_str();
+  cmd->add_option("--time-limit", a->time_limit, "per plan (s), in (0, 86400]")
+      ->capture_default_str();
+  cmd->add_option(
+         "--map-repeats", a->map_repeats,
+         "map pipeline (graph + cost-to-go) timings per scenario, each in a child; 0: none")
       ->capture_default_str();
   cmd->add_option("--out", a->out, "raw results (JSON)")->capture_default_str();
   cmd->add_option("--real-scan", a->real_scan, "point cloud of the real-scan scenario")

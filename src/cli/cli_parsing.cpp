@@ -47,6 +47,15 @@ nlohmann::json toJson(const terrain::MapSummary& s) {
       {"memory_bytes", s.memory_bytes}};
 }
 
+std::uint32_t seedFrom(long long value, const std::string& what) {
+  constexpr long long kMax = 4294967295LL;
+  if (value < 1 || value > kMax) {
+    throw Error(Status::kInvalidInput,
+                what + " must be in [1, 4294967295], got " + std::to_string(value));
+  }
+  return static_cast<std::uint32_t>(value);
+}
+
 std::string configPath(const std::string& file) {
   return std::string(TP_SOURCE_DIR) + "/config/" + file;
 }

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -14,6 +15,10 @@ namespace tracked_planner::cli {
 /// `optional_last`); throws Error(kInvalidInput) naming `what` otherwise.
 std::vector<double> parseNumbers(const std::string& text, std::size_t count,
                                  const std::string& what, bool optional_last = false);
+
+/// @brief A seed flag's value as the planner's seed; throws Error(kInvalidInput) naming `what`
+/// and the range [1, 4294967295] otherwise (OMPL cannot take 0).
+std::uint32_t seedFrom(long long value, const std::string& what);
 
 /// @brief The JSON form of a map summary (resolution, bounds, counts, memory).
 nlohmann::json toJson(const terrain::MapSummary& summary);

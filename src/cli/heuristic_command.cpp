@@ -236,7 +236,8 @@ void registerHeuristicCommand(CLI::App& app) {
                   "goal x,y,z[,radius] (ground contact; snapped to the surface); default: the "
                   "builtin world's goal");
   cmd->add_option("--goal-radius", args->goal_radius,
-                  "goal radius in m (vertices within it are labelled 0)")
+                  "goal radius in m, >= 0 (vertices within it are labelled 0; 0: the snapped "
+                  "goal vertex only)")
       ->capture_default_str();
   cmd->add_option("--start", args->start, "start x,y,z: report h_start");
   cmd->add_option("--samples", args->samples,

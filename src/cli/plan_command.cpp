@@ -34,12 +34,13 @@ struct PlanArgs {
   std::string goal;
   std::optional<double> goal_yaw;
   std::string planner;
-  int k = 0;
+  // Unset: the planner config's value. A given value is used as given (and validated).
+  std::optional<int> k;
   bool no_heuristic = false;
   std::string model;
-  double time_limit = 0.0;
-  long long seed = -1;
-  int workers = 0;
+  std::optional<double> time_limit;
+  std::optional<long long> seed;
+  std::optional<int> workers;
   std::string out = "plan_out";
   double resolution = 0.05;
   std::string robot_config = configPath("robot.yaml");
@@ -49,16 +50,17 @@ struct PlanArgs {
   bool no_png = false;
 };
 
-// Defaults come from config/planner.yaml; flags given on the command line override them.
+// Defaults come from config/planner.yaml; flags given on the command line override them, and
+// the planner's validation refuses impossible values with their valid range.
 planning::PlannerSettings settingsFrom(const PlanArgs& a) {
   planning::PlannerSettings s = planning::loadPlannerSettings(a.planner_config);
   if (!a.planner.empty()) s.planner = a.planner;
-  if (a.k != 0) s.controls_per_step = a.k;
+  if (a.k) s.controls_per_step = *a.k;
   if (a.no_heuristic) s.use_heuristic = false;
   if (!a.model.empty()) s.model = physics::modelTypeFromString(a.model);
-  if (a.time_limit != 0.0) s.time_limit = a.time_limit;
-  if (a.seed >= 0) s.seed = static_cast<std::uint32_t>(a.seed);
-  if (a.workers != 0) s.workers = a.workers;
+  if (a.time_limit) s.time_limit = *a.time_limit;
+  if (a.seed) s.seed = seedFrom(*a.seed, "--seed");
+  if (a.workers) s.workers = *a.workers;
   return s;
 }
 
@@ -170,13 +172,23 @@ void registerPlanCommand(CLI::App& app) {
       "--goal-yaw", [a](double yaw) { a->goal_yaw = yaw; },
       "heading to arrive with (rad, like the start's yaw), within the config's "
       "goal_yaw_tolerance_deg (default: any heading)");
+  // Numeric flags: unset means the planner config's value; a given value is used as given and
+  // refused with its valid range when impossible (0 is never "the default").
   cmd->add_option("--planner", a->planner, "kpiece | rrt | sst | est | pdst (default from config)");
-  cmd->add_option("--controls-per-step", a->k, "k candidates ranked by the heuristic");
+  cmd->add_option_function<int>(
+      "--controls-per-step", [a](int k) { a->k = k; },
+      "k candidates ranked by the heuristic per expansion, in [1, 1024] (default from config)");
   cmd->add_flag("--no-heuristic", a->no_heuristic, "use OMPL's own control samplers");
-  cmd->add_option("--model", a->model, "chain | surface");
-  cmd->add_option("--time-limit", a->time_limit, "planning time limit (s)");
-  cmd->add_option("--seed", a->seed, "random seed (same seed, same plan)");
-  cmd->add_option("--workers", a->workers, "threads simulating the k candidates");
+  cmd->add_option("--model", a->model, "chain | surface (default from config)");
+  cmd->add_option_function<double>(
+      "--time-limit", [a](double t) { a->time_limit = t; },
+      "planning time limit in s, in (0, 86400] (default from config)");
+  cmd->add_option_function<long long>(
+      "--seed", [a](long long seed) { a->seed = seed; },
+      "random seed in [1, 4294967295]; same seed, same plan (default from config)");
+  cmd->add_option_function<int>(
+      "--workers", [a](int w) { a->workers = w; },
+      "threads simulating the k candidates, in [1, 64] (default from config)");
   cmd->add_option("--out", a->out, "output folder")->capture_default_str();
   cmd->add_option("--resolution", a->resolution, "voxel size for clouds, meshes, builtin worlds")
       ->capture_default_str();

@@ -71,7 +71,7 @@ TEST(BenchCli, BadMatrixIsATypedErrorBeforeAnyRun) {
   const std::string out = "/tmp/tracked_planner_bench_cli_bad.json";
   for (const std::string args :
        {"--scenarios nowhere", "--k 0", "--k two", "--models jelly", "--planners astar",
-        "--workers 0", "--seeds 0", "--time-limit -1"}) {
+        "--workers 0", "--workers 65", "--seeds 0", "--first-seed 0", "--time-limit -1"}) {
     std::remove(out.c_str());
     const CliRun run = runCli("bench " + args + " --out " + out);
     EXPECT_NE(run.exit_code, 0) << args;

@@ -64,6 +64,12 @@ TEST(RobustnessCli, BadPlanArgumentsAreTypedErrors) {
       {"--time-limit -1", "invalid_input", "time_limit must be finite and > 0"},
       {"--time-limit 1e9", "invalid_input", "time_limit must be at most one day"},
       {"--controls-per-step 1000000", "invalid_input", "controls_per_step must be in [1, 1024]"},
+      // 0 is a value like any other, not "the config's default".
+      {"--controls-per-step 0", "invalid_input", "controls_per_step must be in [1, 1024], got 0"},
+      {"--workers 0", "invalid_input", "workers must be in [1, 64]"},
+      {"--time-limit 0", "invalid_input", "time_limit must be finite and > 0"},
+      {"--seed 0", "invalid_input", "--seed must be in [1, 4294967295], got 0"},
+      {"--seed -3", "invalid_input", "--seed must be in [1, 4294967295], got -3"},
       {"--planner astar", "invalid_input", "unknown planner 'astar'"},
       {"--planner-config " + yaml_key, "invalid_input", "unknown key planner.bogus_key"},
       {"--planner-config " + yaml_param, "invalid_input", "has no parameter 'bogus_param'"},
