@@ -28,10 +28,30 @@ APT_PACKAGES := \
   libnanoflann-dev libboost-graph-dev python3-matplotlib python3-numpy clang-format
 VIEWER_PACKAGES := rviz xvfb imagemagick
 
-.PHONY: all deps deps-viewer ws build target test demo rviz-snapshot format format-check clean bench-heuristic bench-planner bench-physics \
-        test-sanitize fuzz-build fuzz bench bench-full bench-cli
+.PHONY: all help deps deps-viewer deps-format ws build target test demo rviz-snapshot format \
+        format-check clean bench-heuristic bench-planner bench-physics test-sanitize fuzz-build \
+        fuzz bench bench-full bench-cli
 
 all: build
+
+help:
+	@echo "tracked_planner: make TARGET (targets that build install missing packages first)"
+	@echo "  demo             build and plan across builtin:rescue -> demo_out/"
+	@echo "  test             build and run every test (gtest + rostest); what .ci/run calls"
+	@echo "  build            build the catkin workspace in .catkin_ws/"
+	@echo "  target T=NAME    build one CMake target, e.g. T=test_planning"
+	@echo "  format           clang-format the C++ sources in place"
+	@echo "  format-check     fail if a C++ source is not clang-formatted"
+	@echo "  rviz-snapshot    the demo in rviz under Xvfb -> demo_out/rviz.png"
+	@echo "  bench            quick planner matrix (~10 min) -> bench/RESULTS.md"
+	@echo "  bench-planner    heuristic against OMPL's sampler on step and stairs (~25 min)"
+	@echo "  bench-full       the whole matrix (hours)"
+	@echo "  bench-heuristic  terrain heuristic micro-benchmarks, one core"
+	@echo "  bench-physics    track model benchmarks, one core"
+	@echo "  test-sanitize    every gtest binary under ASan + UBSan in .ws_sanitize/"
+	@echo "  fuzz             each libFuzzer target for FUZZ_SECONDS (60) in .ws_fuzz/"
+	@echo "  deps             install missing Debian packages only"
+	@echo "  clean            remove the workspaces and demo_out/"
 
 # Installs only what is missing; apt-get update runs at most once per machine state.
 define apt_install
@@ -145,7 +165,7 @@ bench-physics: deps ws
 # ---------------------------------------------------------------------------------------------
 # Sanitizers and fuzzing (docs/fuzzing.md). Neither is part of `make test`: both take long.
 # ASan + UBSan (no recovery: UB fails the test) build in its own workspace, then every gtest
-# binary runs once; findings and third-party suppressions are in docs/architecture.md.
+# binary runs once; findings and third-party suppressions are in docs/fuzzing.md.
 SANITIZE_WS ?= $(ROOT)/.ws_sanitize
 SANITIZE_TESTS ?= test_terrain test_traversability test_physics test_planning test_cli \
                   test_ros_messages
@@ -173,11 +193,15 @@ fuzz-build: deps
 fuzz: fuzz-build
 	bash $(ROOT)/scripts/fuzz.sh $(FUZZ_WS) $(FUZZ_SECONDS) $(FUZZ_TARGETS)
 
-format:
+# Only clang-format is needed, so a format check runs before (and without) the full deps.
+deps-format:
+	$(call apt_install,clang-format)
+
+format: deps-format
 	find $(ROOT)/include $(ROOT)/src $(ROOT)/test $(ROOT)/bench $(ROOT)/fuzz \( -name '*.cpp' -o -name '*.h' \) \
 	  -print0 | xargs -0 -r clang-format -i
 
-format-check:
+format-check: deps-format
 	find $(ROOT)/include $(ROOT)/src $(ROOT)/test $(ROOT)/bench $(ROOT)/fuzz \( -name '*.cpp' -o -name '*.h' \) \
 	  -print0 | xargs -0 -r clang-format --dry-run -Werror
 
