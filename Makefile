@@ -28,9 +28,9 @@ APT_PACKAGES := \
   libnanoflann-dev libboost-graph-dev python3-matplotlib python3-numpy clang-format
 VIEWER_PACKAGES := rviz xvfb imagemagick
 
-.PHONY: all help deps deps-viewer deps-format ws build target test demo rviz-snapshot format \
-        format-check clean bench-heuristic bench-planner bench-physics test-sanitize fuzz-build \
-        fuzz bench bench-full bench-cli
+.PHONY: all help deps deps-viewer deps-format ws build target test demo rviz-snapshot format format-check \
+        clean bench-heuristic bench-planner bench-physics test-sanitize fuzz-build fuzz bench \
+        bench-threads bench-full bench-cli
 
 all: build
 
@@ -43,8 +43,9 @@ help:
 	@echo "  format           clang-format the C++ sources in place"
 	@echo "  format-check     fail if a C++ source is not clang-formatted"
 	@echo "  rviz-snapshot    the demo in rviz under Xvfb -> demo_out/rviz.png"
-	@echo "  bench            quick planner matrix (~10 min) -> bench/RESULTS.md"
+	@echo "  bench            quick planner matrix (~10 min) -> bench/results/, bench/RESULTS.md"
 	@echo "  bench-planner    heuristic against OMPL's sampler on step and stairs (~25 min)"
+	@echo "  bench-threads    thread scaling, k = 4, 8, 16 on 1 and 2 workers (~2 min)"
 	@echo "  bench-full       the whole matrix (hours)"
 	@echo "  bench-heuristic  terrain heuristic micro-benchmarks, one core"
 	@echo "  bench-physics    track model benchmarks, one core"
@@ -109,26 +110,29 @@ rviz-snapshot: build deps-viewer
 	@mkdir -p $(ROOT)/demo_out
 	@$(SETUP) && bash $(ROOT)/scripts/rviz_snapshot.sh $(ROOT)/demo_out/rviz.png
 
-# Planner benchmark (planner issue): heuristic k = 8 (on 1 and on 2 workers) against OMPL's
-# sampler, side by side: the issue's five seeds on step and stairs, then twenty on step, whose
-# per-seed times spread over two orders of magnitude (about 25 minutes in all).
+# Planner benchmark: heuristic k = 8 (on 1 and on 2 workers) against OMPL's sampler, side by
+# side: five seeds on step and stairs, then twenty on step, whose per-seed times spread over two
+# orders of magnitude (about 25 minutes in all). Benchmarks run from the repository root with
+# repo-relative paths, so the commands recorded in bench/RESULTS.md reproduce anywhere.
+BENCH_OUT := bench/results
+BENCH_REPORT := /usr/bin/python3 scripts/bench_report.py
 BENCH_PLANNER_ARGS ?= --planners kpiece --k none,8 --workers 1,2 --models surface \
                       --time-limit 60 --no-chain-check
 bench-planner: build
-	@mkdir -p $(ROOT)/bench
+	cd $(ROOT) && mkdir -p $(BENCH_OUT) && \
 	$(CLI) bench --scenarios step,stairs --seeds 5 $(BENCH_PLANNER_ARGS) \
-	  --out $(ROOT)/bench/planner_results.json
-	/usr/bin/python3 $(ROOT)/scripts/bench_report.py $(ROOT)/bench/planner_results.json \
-	  --markdown $(ROOT)/bench/RESULTS.md --section planner \
-	  --title "Planner: heuristic-guided KPIECE1 against OMPL's own sampler"
+	  --out $(BENCH_OUT)/planner_results.json && \
+	$(BENCH_REPORT) $(BENCH_OUT)/planner_results.json --markdown bench/RESULTS.md \
+	  --section planner \
+	  --title "Planner: heuristic-guided KPIECE1 against OMPL's own sampler (make bench-planner)" && \
 	$(CLI) bench --scenarios step --seeds 20 $(BENCH_PLANNER_ARGS) \
-	  --out $(ROOT)/bench/planner_step20_results.json
-	/usr/bin/python3 $(ROOT)/scripts/bench_report.py $(ROOT)/bench/planner_step20_results.json \
-	  --markdown $(ROOT)/bench/RESULTS.md --section planner20 \
-	  --title "Planner on step, 20 seeds: heuristic-guided KPIECE1 against OMPL's own sampler"
+	  --out $(BENCH_OUT)/planner_step20_results.json && \
+	$(BENCH_REPORT) $(BENCH_OUT)/planner_step20_results.json --markdown bench/RESULTS.md \
+	  --section planner20 \
+	  --title "Planner on step, 20 seeds (make bench-planner)"
 
-# The side-by-side benchmark matrix (issue 7): every run a real plan in its own process, raw
-# JSON in bench/*.json, tables in bench/RESULTS.md (with the command), plots in bench/*.png.
+# The side-by-side benchmark matrix: every run a real plan in its own process, raw JSON and
+# plots in bench/results/, tables in bench/RESULTS.md (with the command).
 # `make bench`: a quick matrix (under 10 minutes of runs); `make bench-full`: the whole matrix
 # (hours; seeds, scenarios and the rest can be narrowed through the *_ARGS variables). The
 # thread-scaling pass is separate so it can be run when the machine is otherwise quiet.
@@ -138,19 +142,29 @@ BENCH_FULL_ARGS ?= --scenarios all --planners kpiece,rrt,sst --k none,1,2,4,8,16
                    --models surface,chain --seeds 10 --time-limit 60 --map-repeats 3
 BENCH_THREADS_ARGS ?= --scenarios all --planners kpiece --k 4,8,16 --models surface \
                       --workers 1,2 --seeds 10 --time-limit 60 --map-repeats 0 --no-chain-check
-BENCH_REPORT := /usr/bin/python3 $(ROOT)/scripts/bench_report.py
 bench-cli: deps ws
 	cd $(WS) && catkin_make $(CMAKE_ARGS) -j$(JOBS) tracked_planner_cli
 bench: bench-cli
-	$(CLI) bench $(BENCH_QUICK_ARGS) --out $(ROOT)/bench/quick_results.json
-	$(BENCH_REPORT) $(ROOT)/bench/quick_results.json --markdown $(ROOT)/bench/RESULTS.md \
-	  --section quick --title "Benchmark matrix, quick (make bench)" --plots $(ROOT)/bench/quick
+	cd $(ROOT) && mkdir -p $(BENCH_OUT) && \
+	$(CLI) bench $(BENCH_QUICK_ARGS) --out $(BENCH_OUT)/quick_results.json && \
+	$(BENCH_REPORT) $(BENCH_OUT)/quick_results.json --markdown bench/RESULTS.md \
+	  --section quick --title "Benchmark matrix, quick (make bench)" --plots $(BENCH_OUT)/quick
+# Thread scaling on a quiet machine: k = 4, 8, 16 on 1 and 2 workers (about a minute of runs).
+BENCH_THREADS_QUIET_ARGS ?= --scenarios flat-far,step,ramp-to-platform --planners kpiece \
+                            --k 4,8,16 --models surface --workers 1,2 --seeds 3 --time-limit 30 \
+                            --map-repeats 0 --no-chain-check
+bench-threads: bench-cli
+	cd $(ROOT) && mkdir -p $(BENCH_OUT) && \
+	$(CLI) bench $(BENCH_THREADS_QUIET_ARGS) --out $(BENCH_OUT)/threads_results.json && \
+	$(BENCH_REPORT) $(BENCH_OUT)/threads_results.json --markdown bench/RESULTS.md \
+	  --section threads --title "Thread scaling on a quiet machine (make bench-threads)"
 bench-full: bench-cli
-	$(CLI) bench $(BENCH_FULL_ARGS) --out $(ROOT)/bench/full_results.json
-	$(CLI) bench $(BENCH_THREADS_ARGS) --out $(ROOT)/bench/full_threads.json
-	$(BENCH_REPORT) $(ROOT)/bench/full_results.json $(ROOT)/bench/full_threads.json \
-	  --markdown $(ROOT)/bench/RESULTS.md --section full \
-	  --title "Benchmark matrix (make bench-full)" --plots $(ROOT)/bench
+	cd $(ROOT) && mkdir -p $(BENCH_OUT) && \
+	$(CLI) bench $(BENCH_FULL_ARGS) --out $(BENCH_OUT)/full_results.json && \
+	$(CLI) bench $(BENCH_THREADS_ARGS) --out $(BENCH_OUT)/full_threads.json && \
+	$(BENCH_REPORT) $(BENCH_OUT)/full_results.json $(BENCH_OUT)/full_threads.json \
+	  --markdown bench/RESULTS.md --section full \
+	  --title "Benchmark matrix (make bench-full)" --plots $(BENCH_OUT)/full
 
 # Terrain heuristic benchmark, pinned to one core (figures in bench/RESULTS.md).
 bench-heuristic: deps ws

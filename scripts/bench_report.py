@@ -19,6 +19,7 @@ import json
 import math
 import os
 import re
+import textwrap
 from collections import OrderedDict
 
 BUILTIN = ["flat-far", "step", "stairs", "ramp-to-platform", "rubble", "two-level"]
@@ -438,6 +439,19 @@ def targets(all_rows):
     return out
 
 
+def wrapped(lines, width=100):
+    """Prose lines wrapped at `width`; tables, headings, images and markers stay as they are."""
+    out = []
+    for line in lines:
+        if len(line) <= width or line.startswith(("|", "#", "![", "<!--")):
+            out.append(line)
+        else:
+            indent = "  " if line.startswith("- ") else ""
+            out += textwrap.wrap(line, width, subsequent_indent=indent, break_long_words=False,
+                                 break_on_hyphens=False)
+    return out
+
+
 def replace_section(path, name, body):
     text = open(path).read() if os.path.exists(path) else "# Benchmark results\n"
     begin, end = "<!-- %s:begin -->" % name, "<!-- %s:end -->" % name
@@ -597,7 +611,7 @@ def main():
         written = plots(all_rows, reports, args.plots)
         rel = os.path.relpath(args.plots, os.path.dirname(os.path.abspath(args.markdown)))
         body += [""] + ["![%s](%s)" % (w, os.path.join(rel, w)) for w in written]
-    text = "\n".join(body)
+    text = "\n".join(wrapped(body))
     replace_section(args.markdown, args.section, text)
     print(text)
 
