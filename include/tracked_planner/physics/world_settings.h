@@ -22,7 +22,7 @@ struct WorldSettings {
   /// planar rows rebuilt every substep). 2 holds its hinges to 0.3 cm instead of 3 cm under
   /// reversals (the chain is no longer slack) for about 1.4-2x the chain's cost, but the drive
   /// radius and the surface model's belt_slip were calibrated on the slack chain at 1 (see
-  /// docs/architecture.md, "Chain replays of surface plans").
+  /// docs/findings.md, "Chain replays of surface plans, and chain substeps").
   int chain_substeps = 1;
   double erp = 0.2;                 ///< Global error reduction (joints, planar joint correction).
   double cfm = 1e-6;                ///< Global constraint force mixing.

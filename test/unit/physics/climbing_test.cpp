@@ -42,7 +42,7 @@ const double kGround = VehicleParams().groundOffset();
 
 // Known failure (issue 3 stays open): on a 0.234 m step the default robot rears up and flips
 // backwards. Its CoM can pass over an edge only up to about 0.06 m with the rear on the floor
-// (docs/architecture.md, "Acceptance status"): a robot design change, not a parameter.
+// (docs/findings.md, "The 60 % step"): a robot design change, not a parameter.
 // Disabled so CI can land the rest; run with --gtest_also_run_disabled_tests.
 TEST(Climbing, DISABLED_StepOfSixtyPercentTrackHeight) {
   const double h = 0.6 * VehicleParams().trackHeight();

@@ -185,7 +185,7 @@ TEST(PlanarJoint, OdeSolvesTheRowsInTheStep) {
 
 // Known failure (issue 3 stays open): the worst element, always the one under the road wheel,
 // drifts 2.1 mm from its plane in 60 s of circles (1.4 mm with 60 iterations, 1.0 mm at a 5 ms
-// step) against the 1 mm acceptance limit; see docs/architecture.md, "Acceptance status".
+// step) against the 1 mm acceptance limit; see docs/findings.md.
 // Disabled so CI can land the rest; run with --gtest_also_run_disabled_tests.
 TEST(PlanarJoint, DISABLED_ElementsStayOnTheirPlaneDrivingCircles) {
   Simulation sim(test::world("flat"), VehicleParams(), ModelType::kChain);

@@ -12,7 +12,7 @@ namespace {
 // a link inside the terrain, and the worst planar error is 4.8 mm, but chain hinges open past
 // 5 cm (first at t = 8.6 s, worst 10.9 cm) when the random commands reverse the tracks at up
 // to 1 m/s: the sprocket's pull does not travel round the 40-link loop in 40 solver sweeps;
-// see docs/architecture.md, "Acceptance status".
+// see docs/findings.md.
 // Disabled so CI can land the rest; run with --gtest_also_run_disabled_tests.
 TEST(Stability, DISABLED_TenMinutesOfRandomControlsOnRubble) {
   const unsigned seed = 4242;
