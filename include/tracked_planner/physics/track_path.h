@@ -8,9 +8,11 @@ namespace tracked_planner::physics {
 
 /// @brief The closed loop of a track's pitch line around its wheels, in the track plane.
 ///
-/// Coordinates are (x, z) of the chassis frame. The loop is the outward offset (by the pitch
-/// radius) of the convex hull of the wheel axles, run counter-clockwise (seen from +y: along +x
-/// on the bottom run). Wheels inside the hull do not shape the loop.
+/// Coordinates are (x, z) of the carrier's frame (the chassis, or a flipper). The loop wraps the
+/// wheels on the convex hull of their axles at each wheel's pitch radius: arcs around the
+/// wheels joined by their outer common tangents (a flipper tapers from its big wheel to its tip
+/// wheel), run counter-clockwise (seen from +y: along +x on the bottom run). Wheels inside the
+/// hull do not shape the loop.
 class TrackPath {
  public:
   /// @brief A point of the loop with its unit tangent (counter-clockwise) and outward normal.
@@ -22,6 +24,11 @@ class TrackPath {
 
   /// @brief Builds the loop around axles `centres` with the common pitch `radius` (> 0).
   TrackPath(const std::vector<Eigen::Vector2d>& centres, double radius);
+  /// @brief Builds the loop around axles `centres`, wheel i with pitch radius `radii[i]` (> 0).
+  ///
+  /// Throws Error(kInvalidInput) when a hull wheel has no outer tangent to its neighbour (one
+  /// circle inside the other) or the wheels coincide.
+  TrackPath(const std::vector<Eigen::Vector2d>& centres, const std::vector<double>& radii);
 
   /// @brief Total loop length (m).
   double length() const { return length_; }
@@ -42,6 +49,7 @@ class TrackPath {
     bool arc = false;
     Eigen::Vector2d a = Eigen::Vector2d::Zero();  ///< Segment start, or arc centre.
     Eigen::Vector2d b = Eigen::Vector2d::Zero();  ///< Segment end (unused for arcs).
+    double radius = 0.0;                          ///< Arc radius (unused for segments).
     double angle0 = 0.0;                          ///< Arc start angle of the outward normal.
     double sweep = 0.0;                           ///< Arc sweep (rad, positive).
     double s0 = 0.0;                              ///< Arc length at the piece start.
@@ -55,7 +63,6 @@ class TrackPath {
   };
   Sample samplePiece(const Piece& piece, double ds) const;
 
-  double radius_;
   double length_ = 0.0;
   std::vector<int> hull_;
   std::vector<Piece> pieces_;

@@ -47,26 +47,38 @@ std::vector<int> convexHull(const std::vector<Eigen::Vector2d>& pts) {
 
 }  // namespace
 
-TrackPath::TrackPath(const std::vector<Eigen::Vector2d>& centres, double radius) : radius_(radius) {
-  if (!(radius > 0.0) || centres.size() < 2) {
+TrackPath::TrackPath(const std::vector<Eigen::Vector2d>& centres, double radius)
+    : TrackPath(centres, std::vector<double>(centres.size(), radius)) {}
+
+TrackPath::TrackPath(const std::vector<Eigen::Vector2d>& centres,
+                     const std::vector<double>& radii) {
+  if (centres.size() < 2 || radii.size() != centres.size() ||
+      std::any_of(radii.begin(), radii.end(), [](double r) { return !(r > 0.0); })) {
     throw Error(Status::kInvalidInput,
-                "track path needs at least two wheels and a positive radius");
+                "track path needs at least two wheels and a positive radius for each");
   }
   hull_ = convexHull(centres);
   if (hull_.size() < 2) throw Error(Status::kInvalidInput, "track wheels coincide");
   const size_t n = hull_.size();
+  // Outward normal of the outer common tangent from hull wheel i to i + 1: with u the unit
+  // direction between the axles and v its outward perpendicular, n = a u + b v where
+  // a = (r_i - r_i+1) / distance (the tangent touches both circles) and b = sqrt(1 - a^2).
   std::vector<Eigen::Vector2d> outward(n);
   for (size_t i = 0; i < n; ++i) {
-    const Eigen::Vector2d d = (centres[hull_[(i + 1) % n]] - centres[hull_[i]]).normalized();
-    outward[i] = Eigen::Vector2d(d.y(), -d.x());
+    const Eigen::Vector2d delta = centres[hull_[(i + 1) % n]] - centres[hull_[i]];
+    const double distance = delta.norm();
+    const double a = (radii[hull_[i]] - radii[hull_[(i + 1) % n]]) / distance;
+    if (std::abs(a) >= 1.0) throw Error(Status::kInvalidInput, "a track wheel lies inside another");
+    const Eigen::Vector2d u = delta / distance;
+    outward[i] = a * u + std::sqrt(1.0 - a * a) * Eigen::Vector2d(u.y(), -u.x());
   }
   double s = 0.0;
   for (size_t i = 0; i < n; ++i) {
-    const Eigen::Vector2d& c0 = centres[hull_[i]];
-    const Eigen::Vector2d& c1 = centres[hull_[(i + 1) % n]];
+    const int w0 = hull_[i];
+    const int w1 = hull_[(i + 1) % n];
     Piece line;
-    line.a = c0 + radius * outward[i];
-    line.b = c1 + radius * outward[i];
+    line.a = centres[w0] + radii[w0] * outward[i];
+    line.b = centres[w1] + radii[w1] * outward[i];
     line.s0 = s;
     line.len = (line.b - line.a).norm();
     line.u0 = (line.b - line.a).normalized();
@@ -74,12 +86,13 @@ TrackPath::TrackPath(const std::vector<Eigen::Vector2d>& centres, double radius)
     pieces_.push_back(line);
     Piece arc;
     arc.arc = true;
-    arc.a = c1;
+    arc.a = centres[w1];
+    arc.radius = radii[w1];
     arc.angle0 = std::atan2(outward[i].y(), outward[i].x());
     const Eigen::Vector2d& o1 = outward[(i + 1) % n];
     arc.sweep = wrapPositive(std::atan2(o1.y(), o1.x()) - arc.angle0);
     arc.s0 = s;
-    arc.len = radius * arc.sweep;
+    arc.len = arc.radius * arc.sweep;
     arc.u0 = outward[i];
     arc.u1 = o1;
     const double half = arc.angle0 + 0.5 * arc.sweep;
@@ -94,9 +107,9 @@ TrackPath::TrackPath(const std::vector<Eigen::Vector2d>& centres, double radius)
 TrackPath::Sample TrackPath::samplePiece(const Piece& piece, double ds) const {
   Sample out;
   if (piece.arc) {
-    const double theta = piece.angle0 + ds / radius_;
+    const double theta = piece.angle0 + ds / piece.radius;
     out.outward = Eigen::Vector2d(std::cos(theta), std::sin(theta));
-    out.point = piece.a + radius_ * out.outward;
+    out.point = piece.a + piece.radius * out.outward;
     out.tangent = Eigen::Vector2d(-out.outward.y(), out.outward.x());
   } else {
     out.tangent = (piece.b - piece.a).normalized();
@@ -132,7 +145,7 @@ TrackPath::Sample TrackPath::nearest(const Eigen::Vector2d& p) const {
         // Outside: the nearer end (by angle, i.e. the larger cosine).
         s.outward = r.dot(piece.u1) > r.dot(piece.u0) ? piece.u1 : piece.u0;
       }
-      s.point = piece.a + radius_ * s.outward;
+      s.point = piece.a + piece.radius * s.outward;
       s.tangent = Eigen::Vector2d(-s.outward.y(), s.outward.x());
     } else {
       const Eigen::Vector2d d = piece.b - piece.a;

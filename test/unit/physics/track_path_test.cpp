@@ -4,6 +4,7 @@
 #include <random>
 #include <vector>
 
+#include "tracked_planner/common/status.h"
 #include "tracked_planner/physics/track_path.h"
 #include "tracked_planner/physics/vehicle_params.h"
 
@@ -64,6 +65,50 @@ TEST(TrackPath, NearestMatchesADenseWalkRandomLayouts) {
       centres.emplace_back(coord(rng), 0.5 * coord(rng));
     SCOPED_TRACE("layout " + std::to_string(layout));
     expectNearestMatchesDenseWalk(TrackPath(centres, radius(rng)), rng, 50);
+  }
+}
+
+// A flipper's tapering loop: two wheels of radii R > r at distance D are wrapped by their outer
+// common tangents (length sqrt(D^2 - (R - r)^2) each) and arcs of pi + 2b and pi - 2b, where
+// sin b = (R - r) / D.
+TEST(TrackPath, TaperedLoopHasTheTangentLength) {
+  const double big = 0.0965, small = 0.0475, d = 0.29;
+  const TrackPath path({Eigen::Vector2d(0.0, 0.0), Eigen::Vector2d(d, -(big - small))},
+                       {big, small});
+  const double dist = std::hypot(d, big - small);
+  const double b = std::asin((big - small) / dist);
+  const double expected = 2.0 * std::sqrt(dist * dist - (big - small) * (big - small)) +
+                          big * (M_PI + 2.0 * b) + small * (M_PI - 2.0 * b);
+  EXPECT_NEAR(path.length(), expected, 1e-9);
+  // The bottom run is level: the tangent touches both wheels at their lowest points.
+  const TrackPath::Sample bottom = path.nearest(Eigen::Vector2d(0.5 * d, -1.0));
+  EXPECT_NEAR(bottom.tangent.y(), 0.0, 1e-9);
+  EXPECT_NEAR(bottom.point.y(), -big, 1e-9);
+  std::mt19937 rng(13);
+  expectNearestMatchesDenseWalk(path, rng, 200);
+  // A wheel inside the other has no outer tangent.
+  EXPECT_THROW(TrackPath({Eigen::Vector2d(0.0, 0.0), Eigen::Vector2d(0.01, 0.0)}, {0.1, 0.02}),
+               Error);
+}
+
+TEST(TrackPath, NearestMatchesADenseWalkRandomRadii) {
+  std::mt19937 rng(14);
+  std::uniform_real_distribution<double> coord(-0.4, 0.4), radius(0.03, 0.12);
+  for (int layout = 0; layout < 20; ++layout) {
+    std::vector<Eigen::Vector2d> centres;
+    std::vector<double> radii;
+    const int n = 2 + layout % 3;
+    for (int i = 0; i < n; ++i) {
+      centres.emplace_back(coord(rng), 0.5 * coord(rng));
+      radii.push_back(radius(rng));
+    }
+    SCOPED_TRACE("layout " + std::to_string(layout));
+    try {
+      const TrackPath path(centres, radii);
+      expectNearestMatchesDenseWalk(path, rng, 50);
+    } catch (const Error&) {
+      // Overlapping wheels with no outer tangent: refused, nothing to walk.
+    }
   }
 }
 
