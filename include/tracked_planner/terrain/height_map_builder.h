@@ -36,6 +36,9 @@ class HeightMapBuilder {
 
   /// @brief Raises the columns of an axis-aligned rectangle to at least a constant height.
   void raiseBox(double x0, double x1, double y0, double y1, double top);
+  /// @brief Lowers the top of the columns whose centres lie in [x0, x1) x [y0, y1) to at most
+  /// `top` (trenches and gaps; their walls are closed down to the new top minus thickness).
+  void lowerBox(double x0, double x1, double y0, double y1, double top);
 
   /// @brief Adds a solid axis-aligned box independent of the height field (an upper floor).
   void addSlab(const Eigen::Vector3d& min, const Eigen::Vector3d& max);

@@ -142,6 +142,15 @@ const std::map<std::string, Generator>& generators() {
                      return x >= kFeatureX + run ? top : (x - kFeatureX) * std::tan(angle);
                    });
        }},
+      {"gap",
+       [](WorldSpec& spec, HeightMapBuilder& map) {
+         // A trench across the whole world from x = 2 m: w wide, `depth` deep.
+         const double w = spec.get("w", 0.3);
+         const double depth = spec.get("depth", 1.0);
+         requireRange(spec, "w", w, 0.0, 2.5);
+         requireRange(spec, "depth", depth, 0.05, 5.0);
+         map.lowerBox(kFeatureX, kFeatureX + w, -1e9, 1e9, -depth);
+       }},
       {"rubble",
        [](WorldSpec& spec, HeightMapBuilder& map) {
          const double seed = spec.get("seed", 1);

@@ -63,6 +63,17 @@ void HeightMapBuilder::raiseBox(double x0, double x1, double y0, double y1, doub
         [=](double, double) { return height; }, x0, x1, y0, y1);
 }
 
+void HeightMapBuilder::lowerBox(double x0, double x1, double y0, double y1, double height) {
+  for (int j = 0; j < ny_; ++j) {
+    const double y = centre(j0_ + j);
+    if (y < y0 || y >= y1) continue;
+    for (int i = 0; i < nx_; ++i) {
+      const double x = centre(i0_ + i);
+      if (x >= x0 && x < x1) top(i, j) = std::min(top(i, j), height);
+    }
+  }
+}
+
 void HeightMapBuilder::addSlab(const Eigen::Vector3d& min, const Eigen::Vector3d& max) {
   slabs_.emplace_back(min, max);
 }
