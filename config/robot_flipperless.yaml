@@ -1,6 +1,6 @@
-# Tracked rescue robot for the physics module (mirrors physics::TrackParams / WorldSettings).
+# The flipper-less tracked robot (the second shipped robot) (mirrors physics::TrackParams / WorldSettings).
 # Chassis and wheel geometry come from the URDF named here (path relative to this file).
-urdf: ../urdf/tracked_robot.urdf
+urdf: ../urdf/tracked_robot_flipperless.urdf
 
 track:
   element_count: 40          # chain elements per track

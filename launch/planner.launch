@@ -7,12 +7,15 @@
 
   <param name="robot_description" textfile="$(arg urdf)"/>
   <node pkg="robot_state_publisher" type="robot_state_publisher" name="robot_state_publisher"/>
-  <!-- The wheels are continuous joints nobody measures: zero angles, so the model is whole. -->
+  <!-- The wheels are continuous joints nobody measures (zero angles, so the model is whole);
+       the flippers stand at the default posture of config/robot.yaml. -->
   <node pkg="rostopic" type="rostopic" name="wheel_joint_states"
         args="pub -s -r 2 /joint_states sensor_msgs/JointState
               '{header: auto, name: [left_sprocket_joint, left_road_wheel_joint, left_idler_joint,
-                right_sprocket_joint, right_road_wheel_joint, right_idler_joint],
-                position: [0, 0, 0, 0, 0, 0]}'"/>
+                right_sprocket_joint, right_road_wheel_joint, right_idler_joint,
+                front_left_flipper_joint, front_right_flipper_joint, rear_left_flipper_joint,
+                rear_right_flipper_joint],
+                position: [0, 0, 0, 0, 0, 0, 0.6, 0.6, 0.3, 0.3]}'"/>
 
   <node pkg="tracked_planner" type="tracked_planner_node" name="tracked_planner"
         output="$(arg output)" required="true">

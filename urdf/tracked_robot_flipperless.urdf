@@ -1,7 +1,7 @@
 <?xml version="1.0"?>
 <!-- Tracked rescue UGV: 0.40 m chassis, two 0.73 m tracks (0.12 m wide) 0.46 m apart.
      The physics reads base_link's box and the wheel joints/cylinders; the chain itself is
-     built from config/robot.yaml. Wheels of one track share one radius. -->
+     built from config/robot_flipperless.yaml. Wheels of one track share one radius. -->
 <robot name="tracked_robot">
   <material name="grey"><color rgba="0.5 0.5 0.5 1"/></material>
   <material name="black"><color rgba="0.1 0.1 0.1 1"/></material>

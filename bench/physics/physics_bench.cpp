@@ -1,6 +1,8 @@
-// Physics benchmark (`make bench-physics`): real-time factor of both track models on flat and
-// rubble with 20/40/80 elements per track, snapshot size, and the cost of a terrain query on
-// maps from 10^3 to 10^6 occupied leaves. Prints a Markdown report on stdout.
+// Physics benchmark (`make bench-physics`): real-time factor of both track models for both
+// shipped robots (four flippers, flipper-less) on flat, rubble and stairs side by side, the
+// flipper-less chain with 20/40/80 elements per track, the cost per link and substep, snapshot
+// size, and the cost of a terrain query on maps from 10^3 to 10^6 occupied leaves. Prints a
+// Markdown report on stdout.
 #include <time.h>
 
 #include <chrono>
@@ -14,6 +16,7 @@
 
 #include "tracked_planner/physics/octree_terrain.h"
 #include "tracked_planner/physics/ode_runtime.h"
+#include "tracked_planner/physics/robot_config.h"
 #include "tracked_planner/physics/simulation.h"
 #include "tracked_planner/terrain/builtin_worlds.h"
 
@@ -38,19 +41,20 @@ struct Run {
   double ms_per_step = 0.0;
   double contacts = 0.0;
   size_t snapshot_bytes = 0;
+  int links = 0;     // chain elements of all loops
+  int substeps = 1;  // ODE steps per step
 };
 
+int chainLinks(const VehicleParams& vp) {
+  return 2 * vp.track.element_count + vp.flipperCount() * vp.flipper.element_count;
+}
+
 // Steps only (placement and settling excluded), on one core.
-Run measure(const std::shared_ptr<const octomap::OcTree>& map, ModelType model, int elements,
-            double x0, double seconds,
-            int surface_iterations = WorldSettings().surface_iterations) {
-  VehicleParams vp;
-  vp.track.element_count = elements;
-  WorldSettings ws;
-  ws.surface_iterations = surface_iterations;
-  Simulation sim(map, vp, model, ws);
+Run measure(const std::shared_ptr<const octomap::OcTree>& map, const RobotConfig& robot,
+            ModelType model, double x0, double seconds, double left = 0.5, double right = 0.4) {
+  Simulation sim(map, robot.vehicle, model, robot.world);
   sim.placeRobot(x0, 0.0, 0.0, 0.0);
-  sim.setTrackSpeeds(0.5, 0.4);
+  sim.setTrackSpeeds(left, right);
   const int steps = static_cast<int>(seconds / sim.stepTime());
   long contacts = 0;
   const auto t0 = Clock::now();
@@ -67,7 +71,13 @@ Run measure(const std::shared_ptr<const octomap::OcTree>& map, ModelType model, 
   r.ms_per_step = 1e3 * cpu / steps;
   r.contacts = static_cast<double>(contacts) / steps;
   r.snapshot_bytes = sim.snapshotSize() * sizeof(double);
+  r.links = model == ModelType::kChain ? chainLinks(robot.vehicle) : 0;
+  r.substeps = model == ModelType::kChain ? robot.world.chain_substeps : 1;
   return r;
+}
+
+RobotConfig shipped(const std::string& name) {
+  return loadRobotConfig(std::string(TP_SOURCE_DIR) + "/config/" + name);
 }
 
 // A rough height field of side n columns, `layers` voxels deep, never pruned: about
@@ -124,44 +134,57 @@ void terrainQueries() {
 
 int main(int argc, char** argv) {
   const double seconds = argc > 1 ? std::atof(argv[1]) : 10.0;
-  const auto flat = terrain::makeBuiltinWorld("flat", 0.05).tree;
-  const auto rubble = terrain::makeBuiltinWorld("rubble", 0.05).tree;
+  struct World {
+    const char* name;
+    std::shared_ptr<const octomap::OcTree> map;
+    double x0;  // rubble and stairs: the robot starts before the feature (x = 2 m)
+    double left, right;
+  };
+  const std::vector<World> worlds{
+      {"flat", terrain::makeBuiltinWorld("flat", 0.05).tree, 0.0, 0.5, 0.4},
+      {"rubble", terrain::makeBuiltinWorld("rubble", 0.05).tree, 1.2, 0.5, 0.4},
+      {"stairs", terrain::makeBuiltinWorld("stairs:n=5,rise=0.17,run=0.28", 0.05).tree, 0.5, 0.4,
+       0.4},
+  };
+  struct Robot {
+    const char* name;
+    RobotConfig config;
+  };
+  const std::vector<Robot> robots{{"flippers", shipped("robot.yaml")},
+                                  {"flipper-less", shipped("robot_flipperless.yaml")}};
   std::printf(
-      "### Real-time factor (%.0f s simulated per run, one core, step %.3f s, %d iterations "
-      "chain / %d surface)\n\n",
-      seconds, WorldSettings().step, WorldSettings().iterations,
-      WorldSettings().surface_iterations);
+      "### Real-time factor (%.0f s simulated per run, one core, shipped robots side by side)\n\n",
+      seconds);
   std::printf(
-      "| model | world | elements/track | real-time factor (CPU) | (wall) | CPU ms/step | "
-      "contacts/step | snapshot bytes |\n");
-  std::printf("|---|---|---:|---:|---:|---:|---:|---:|\n");
-  double chain40[2] = {0, 0}, surface[2] = {0, 0};
-  for (int w = 0; w < 2; ++w) {
-    const auto& map = w == 0 ? flat : rubble;
-    const char* name = w == 0 ? "flat" : "rubble";
-    // On rubble the robot starts just before the field (x = 2 m) and drives into it.
-    const double x0 = w == 0 ? 0.0 : 1.2;
+      "| robot | model | world | links | substeps | real-time factor (CPU) | (wall) | CPU ms/step "
+      "| us per link and substep | contacts/step | snapshot bytes |\n");
+  std::printf("|---|---|---|---:|---:|---:|---:|---:|---:|---:|---:|\n");
+  for (const World& w : worlds) {
+    for (const Robot& robot : robots) {
+      for (ModelType model : {ModelType::kSurface, ModelType::kChain}) {
+        const Run r = measure(w.map, robot.config, model, w.x0, seconds, w.left, w.right);
+        const double per_link = r.links > 0 ? 1e3 * r.ms_per_step / (r.links * r.substeps) : 0.0;
+        std::printf("| %s | %s | %s | %d | %d | %.1f | %.1f | %.3f | %s | %.0f | %zu |\n",
+                    robot.name, toString(model).c_str(), w.name, r.links, r.substeps, r.rtf,
+                    r.wall_rtf, r.ms_per_step,
+                    r.links > 0 ? std::to_string(per_link).substr(0, 5).c_str() : "-", r.contacts,
+                    r.snapshot_bytes);
+        std::fflush(stdout);
+      }
+    }
+  }
+  std::printf("\n### Flipper-less chain by elements per track (flat and rubble)\n\n");
+  std::printf(
+      "| world | elements/track | real-time factor (CPU) | CPU ms/step |\n|---|---:|---:|---:|\n");
+  for (int wi = 0; wi < 2; ++wi) {
     for (int n : {20, 40, 80}) {
-      const Run r = measure(map, ModelType::kChain, n, x0, seconds);
-      if (n == 40) chain40[w] = r.rtf;
-      std::printf("| chain | %s | %d | %.1f | %.1f | %.3f | %.0f | %zu |\n", name, n, r.rtf,
-                  r.wall_rtf, r.ms_per_step, r.contacts, r.snapshot_bytes);
+      RobotConfig robot = robots[1].config;
+      robot.vehicle.track.element_count = n;
+      const Run r = measure(worlds[wi].map, robot, ModelType::kChain, worlds[wi].x0, seconds);
+      std::printf("| %s | %d | %.1f | %.3f |\n", worlds[wi].name, n, r.rtf, r.ms_per_step);
       std::fflush(stdout);
     }
-    const Run s = measure(map, ModelType::kSurface, 40, x0, seconds);
-    surface[w] = s.rtf;
-    std::printf("| surface | %s | - | %.1f | %.1f | %.3f | %.0f | %zu |\n", name, s.rtf, s.wall_rtf,
-                s.ms_per_step, s.contacts, s.snapshot_bytes);
-    // The same with the chain's iteration count, for comparison (the setting before it had
-    // its own).
-    const Run s40 = measure(map, ModelType::kSurface, 40, x0, seconds, WorldSettings().iterations);
-    std::printf("| surface, %d iterations | %s | - | %.1f | %.1f | %.3f | %.0f | %zu |\n",
-                WorldSettings().iterations, name, s40.rtf, s40.wall_rtf, s40.ms_per_step,
-                s40.contacts, s40.snapshot_bytes);
-    std::fflush(stdout);
   }
-  std::printf("\nsurface / chain(2x40) speed-up (CPU): flat %.1fx, rubble %.1fx\n",
-              surface[0] / chain40[0], surface[1] / chain40[1]);
   terrainQueries();
   return 0;
 }

@@ -1,6 +1,8 @@
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <iostream>
+#include <limits>
 #include <memory>
 #include <sstream>
 #include <string>
@@ -29,23 +31,34 @@ struct SimulateArgs {
   bool json = false;
 };
 
+// Flipper targets are NaN when an entry keeps them (vl,vr,seconds).
 struct Control {
-  double left, right, seconds;
+  double left, right, front, rear, seconds;
 };
 
 std::vector<Control> parseControls(const std::string& text) {
+  const std::string expected = "expected \"vl,vr,seconds;...\" or \"vl,vr,front,rear,seconds;...\"";
   std::vector<Control> out;
   std::stringstream ss(text);
   std::string item;
   while (std::getline(ss, item, ';')) {
     if (item.find_first_not_of(" \t") == std::string::npos) continue;
-    const auto v = parseNumbers(item, 3, "--controls entry '" + item + "'");
-    if (v[2] < 0.0)
+    const bool flippers = std::count(item.begin(), item.end(), ',') == 4;
+    const auto v = parseNumbers(item, flippers ? 5 : 3, "--controls entry '" + item + "'");
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    const Control c =
+        flippers ? Control{v[0], v[1], v[2], v[3], v[4]} : Control{v[0], v[1], nan, nan, v[2]};
+    if (c.seconds < 0.0)
       throw Error(Status::kInvalidInput, "--controls: negative duration in '" + item + "'");
-    out.push_back({v[0], v[1], v[2]});
+    out.push_back(c);
   }
-  if (out.empty()) throw Error(Status::kInvalidInput, "--controls: expected \"vl,vr,seconds;...\"");
+  if (out.empty()) throw Error(Status::kInvalidInput, "--controls: " + expected);
   return out;
+}
+
+// The servo's time to a new target: the angle at full speed plus a settling margin.
+double servoTime(double from, double to, double max_speed) {
+  return std::abs(to - from) / max_speed + 0.5;
 }
 
 void runSimulate(const SimulateArgs& args) {
@@ -64,12 +77,43 @@ void runSimulate(const SimulateArgs& args) {
   const double t0 = sim.time();
   double distance = 0.0, max_planar = 0.0, max_hinge = 0.0, body_speed_sum = 0.0;
   Eigen::Vector2d achieved_sum = Eigen::Vector2d::Zero();
-  bool chassis_contact = false;
+  bool chassis_contact = false, flipper_limit = false, flipper_saturated = false;
+  const int flippers = sim.flipperCount();
+  if (flippers > 0 && std::any_of(controls.begin(), controls.end(),
+                                  [](const Control& c) { return std::isfinite(c.front); })) {
+    // Flipper commands must stay in the joint limits: a clamped target would be reported as
+    // reached while the user asked for something else.
+    for (const Control& c : controls) {
+      for (int end = 0; end < 2 && std::isfinite(c.front); ++end) {
+        const physics::FlipperParams& f = robot.vehicle.flippers[end];
+        const double target = end == 0 ? c.front : c.rear;
+        if (target < f.lower || target > f.upper) {
+          throw Error(Status::kInvalidInput,
+                      "--controls: flipper target " + std::to_string(target) +
+                          " rad is outside the joint limits [" + std::to_string(f.lower) + ", " +
+                          std::to_string(f.upper) + "]");
+        }
+      }
+    }
+  } else if (flippers == 0 && std::any_of(controls.begin(), controls.end(), [](const Control& c) {
+               return std::isfinite(c.front);
+             })) {
+    throw Error(Status::kInvalidInput,
+                "--controls: flipper targets given for a robot without flippers");
+  }
+  double max_flipper_error = 0.0;
   long steps = 0;
   Eigen::Vector3d last = p0;
   const auto wall0 = std::chrono::steady_clock::now();
   for (const Control& c : controls) {
     sim.setTrackSpeeds(c.left, c.right);
+    // Errors count once the servo had time to get there from where the entry found it.
+    std::vector<double> settle(flippers, 0.0);
+    const std::vector<double> before = sim.flipperAngles();
+    sim.setFlipperTargets(c.front, c.rear);
+    const std::vector<double> targets = sim.flipperTargets();
+    for (int f = 0; f < flippers; ++f)
+      settle[f] = servoTime(before[f], targets[f], robot.vehicle.flipper.max_speed);
     const long n = std::lround(c.seconds / sim.stepTime());
     for (long i = 0; i < n; ++i) {
       sim.step();
@@ -84,6 +128,13 @@ void runSimulate(const SimulateArgs& args) {
       max_planar = std::max(max_planar, h.max_planar_error);
       max_hinge = std::max(max_hinge, h.max_hinge_error);
       chassis_contact = chassis_contact || h.chassis_contact;
+      flipper_limit = flipper_limit || h.flipper_at_limit;
+      flipper_saturated = flipper_saturated || h.flipper_saturated;
+      const std::vector<double> angles = sim.flipperAngles();
+      for (int f = 0; f < flippers; ++f) {
+        if ((i + 1) * sim.stepTime() >= settle[f] - 1e-9)
+          max_flipper_error = std::max(max_flipper_error, std::abs(angles[f] - targets[f]));
+      }
       achieved_sum += sim.achievedTrackSpeeds();
       body_speed_sum += sim.chassisLinearVelocity().head<2>().norm();
       ++steps;
@@ -118,6 +169,13 @@ void runSimulate(const SimulateArgs& args) {
     j["max_planar_error_m"] = max_planar;
     j["max_hinge_error_m"] = max_hinge;
     j["chassis_contact"] = chassis_contact;
+    if (flippers > 0) {
+      j["flippers"] = sim.flipperAngles();
+      j["flipper_targets"] = sim.flipperTargets();
+      j["max_flipper_error_rad"] = max_flipper_error;
+      j["flipper_at_limit"] = flipper_limit;
+      j["flipper_saturated"] = flipper_saturated;
+    }
     j["sim_time_s"] = sim_time;
     j["wall_time_s"] = wall;
     j["real_time_factor"] = rtf;
@@ -129,7 +187,13 @@ void runSimulate(const SimulateArgs& args) {
               << pose.translation().y() << ", " << pose.translation().z() << ", yaw " << yaw
               << "), " << distance << " m at " << mean << " m/s, max planar error " << max_planar
               << " m, " << sim_time << " s simulated in " << wall << " s (" << rtf
-              << "x real time)\n";
+              << "x real time)";
+    if (flippers > 0) {
+      const std::vector<double> angles = sim.flipperAngles();
+      std::cout << ", flippers [fl fr rl rr] " << angles[0] << " " << angles[1] << " " << angles[2]
+                << " " << angles[3] << " rad";
+    }
+    std::cout << "\n";
   }
 }
 
@@ -144,8 +208,11 @@ void registerSimulateCommand(CLI::App& app) {
   cmd->add_option("--model", args->model, "track model: chain or surface")->capture_default_str();
   cmd->add_option("--start", args->start, "x,y,z,yaw: ground contact point and heading")
       ->capture_default_str();
-  cmd->add_option("--controls", args->controls,
-                  "\"vl,vr,seconds;...\" track speeds (m/s) and durations")
+  cmd->add_option(
+         "--controls", args->controls,
+         "\"vl,vr,seconds;...\" track speeds (m/s) and durations; with flippers also "
+         "\"vl,vr,front,rear,seconds\" (servo targets in rad of the front and rear pair: 0 in "
+         "line with the main track, + raises the tip; vl,vr,seconds keeps the targets)")
       ->required();
   cmd->add_option("--robot", args->robot, "robot YAML (default: the package's config/robot.yaml)");
   cmd->add_option("--resolution", args->resolution,

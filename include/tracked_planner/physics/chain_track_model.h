@@ -14,6 +14,9 @@ namespace tracked_planner::physics {
 /// on the track plane by a PlanarJoint. Idlers sit on spring tensioners (hinge2 suspension)
 /// that keep the chain pretensioned. The sprocket's hinge motor (velocity target from the
 /// commanded speed, torque limited) drives the chain through wheel-element friction contacts.
+/// Each flipper is a body on its servoed hinge carrying a loop of the same kind: its big wheel
+/// on the main axle is its sprocket (driven at its side's track speed), its tip wheel its
+/// tensioned idler.
 class ChainTrackModel : public VehicleModel {
  public:
   /// @brief Builds all bodies and joints in `world` in the rest configuration.
@@ -25,14 +28,21 @@ class ChainTrackModel : public VehicleModel {
   double maxHingeError() const override;
   bool isWheel(dBodyID body) const override;
 
-  /// @brief Sprocket radius that converts track speed to sprocket rate (m).
-  double driveRadius() const { return drive_radius_; }
-  /// @brief Chain pitch (hinge-to-hinge distance) after closing the loop (m).
-  double pitch() const { return pitch_; }
-  /// @brief Planar joints of both tracks (left first).
+  /// @brief Sprocket radius that converts the main track speed to sprocket rate (m).
+  double driveRadius() const { return pairs_.front().loop[0].drive_radius; }
+  /// @brief Main chain pitch (hinge-to-hinge distance) after closing the loop (m).
+  double pitch() const { return pairs_.front().loop[0].pitch; }
+  /// @brief Planar joints of every loop.
   const std::vector<std::unique_ptr<PlanarJoint>>& planarJoints() const { return planar_; }
-  /// @brief Element bodies of one side in chain order.
-  const std::vector<dBodyID>& elements(int side) const { return elements_[side]; }
+  /// @brief Element bodies of one main track in chain order.
+  const std::vector<dBodyID>& elements(int side) const { return pairs_.front().loop[side].links; }
+  /// @brief Force in the tensioner spring of loop `loop` (0 left main, 1 right main, then the
+  /// flippers in index order) after the last step (N, positive when it pushes the idler out).
+  double tensionerForce(int loop) const;
+  /// @brief Largest hinge anchor separation of one loop (m; loops numbered as above).
+  double loopHingeError(int loop) const;
+  /// @brief Number of chain loops (2 main tracks plus one per flipper).
+  int loopCount() const { return 2 * static_cast<int>(pairs_.size()); }
 
  private:
   struct Wheel {
@@ -46,20 +56,46 @@ class ChainTrackModel : public VehicleModel {
     dGeomID plate;
     dGeomID grouser;
   };
+  /// One wheel of a loop to build: base_link coordinates at rest, wheel radius, mass.
+  struct WheelSpec {
+    WheelRole role;
+    double x, z, radius, mass;
+  };
+  /// Everything a loop is built from.
+  struct LoopSpec {
+    dBodyID carrier;
+    int flipper = -1;              ///< the flipper carrying the loop, -1 for a main track
+    Eigen::Vector3d carrier_rest;  ///< carrier origin at rest (base_link frame)
+    double y;                      ///< the loop's plane at rest
+    std::vector<WheelSpec> wheels;
+    int element_count;
+    double element_mass, width, tension, drive_torque;
+  };
+  struct Loop {
+    int side = 0;
+    dBodyID carrier = nullptr;
+    std::vector<Wheel> wheels;
+    std::vector<Element> chain;
+    std::vector<dBodyID> links;
+    std::vector<dJointID> hinges;  ///< link i to link i + 1
+    dJointID sprocket = nullptr;
+    dJointID tensioner = nullptr;
+    dJointFeedback tensioner_feedback{};
+    Eigen::Vector3d tensioner_axis = Eigen::Vector3d::Zero();  ///< carrier frame
+    double pitch = 0.0;
+    double drive_radius = 0.0;
+  };
+  /// The left and right loops of one kind (main tracks, front or rear flippers).
+  struct LoopPair {
+    Loop loop[2];
+  };
+  /// @brief Builds a left/right pair of loops; bodies side by side, joints interleaved.
+  void buildPair(const LoopSpec spec[2]);
+  /// @brief Bodies (wheels, elements) of one loop; returns its hinge points.
+  std::vector<Eigen::Vector2d> buildLoopBodies(const LoopSpec& spec, Loop* loop);
 
-  double pitch_ = 0.0;
-  double drive_radius_ = 0.0;
-  OctreeTerrain::NormalMode grouser_mode_ = OctreeTerrain::NormalMode::kSurface;
-  OctreeTerrain::NormalMode plate_mode_ =
-      OctreeTerrain::NormalMode::kKeepRobotFaces;  ///< Wheel contact radius: track speed = sprocket
-                                                   ///< rate x this.
-  std::vector<Wheel> wheels_[2];
-  std::vector<Element> chain_[2];
-  std::vector<dBodyID> elements_[2];
-  std::vector<dJointID> hinges_;
-  std::vector<dJointID> tensioners_;
+  std::vector<LoopPair> pairs_;  ///< main tracks, then front and rear flippers
   std::vector<std::unique_ptr<PlanarJoint>> planar_;
-  dJointID sprocket_[2] = {nullptr, nullptr};
 };
 
 }  // namespace tracked_planner::physics

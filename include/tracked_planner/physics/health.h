@@ -28,6 +28,8 @@ struct Health {
   double max_planar_error = 0.0;   ///< Largest element distance from its track plane (m).
   double max_planar_angle = 0.0;   ///< Largest element tilt out of its track plane (rad).
   double max_hinge_error = 0.0;    ///< Largest separation of a hinge's two anchors (m).
+  bool flipper_at_limit = false;   ///< A flipper stands at (within 0.01 rad of) a joint stop.
+  bool flipper_saturated = false;  ///< A flipper servo applied its full torque (not at a stop).
 
   /// @brief No NaN and no exploding velocity.
   bool stable() const { return !non_finite && !exploding; }

@@ -22,7 +22,8 @@ class OctreeTerrain;
 /// one thread at a time. Snapshots are flat arrays of snapshotSize() doubles:
 /// [time, left command, right command, left and right drive setpoints (after the acceleration
 /// ramp), then per body: position(3), quaternion w,x,y,z (4),
-/// linear velocity(3), angular velocity(3)]. restore() + step() is a pure function of the
+/// linear velocity(3), angular velocity(3), then the flipper servo targets (one per flipper;
+/// the flippers' angles and rates are their bodies')]. restore() + step() is a pure function of the
 /// snapshot and the control, bitwise, in this or any freshly built Simulation with the same
 /// map, parameters, model and settings.
 class Simulation {
@@ -34,8 +35,9 @@ class Simulation {
   Simulation(const Simulation&) = delete;
   Simulation& operator=(const Simulation&) = delete;
 
-  /// @brief Puts the robot with its ground contact point at (x, y, ground_z), heading `yaw`, and
-  /// lets it settle for WorldSettings::settle_time with the tracks stopped.
+  /// @brief Puts the robot with its ground contact point at (x, y, ground_z), heading `yaw`, its
+  /// flippers at their targets, and lets it settle for WorldSettings::settle_time with the
+  /// tracks stopped.
   ///
   /// Throws Error(kInvalidStart) if the pose is not finite, off the map, inside the terrain, or
   /// the robot finds no ground / becomes unstable while settling.
@@ -60,6 +62,17 @@ class Simulation {
 
   /// @brief Commands track speeds (m/s, + forward), clamped to the motor limit.
   void setTrackSpeeds(double left, double right);
+  /// @brief Number of flippers (0 or 4), indexed [fl, fr, rl, rr].
+  int flipperCount() const;
+  /// @brief Sets the servo targets (rad) of the front pair and the rear pair (clamped to the
+  /// joint limits; NaN keeps a target). No effect without flippers.
+  void setFlipperTargets(double front, double rear);
+  /// @brief Sets one flipper's servo target (rad), clamped to its limits.
+  void setFlipperTarget(int index, double angle);
+  /// @brief Servo targets [fl, fr, rl, rr] (rad).
+  std::vector<double> flipperTargets() const;
+  /// @brief Joint angles [fl, fr, rl, rr] (rad; 0 in line with the main track, + tip up).
+  std::vector<double> flipperAngles() const;
   /// @brief Commanded (clamped) left and right speeds.
   Eigen::Vector2d trackSpeeds() const;
   /// @brief Track surface speeds achieved by the drive (m/s).

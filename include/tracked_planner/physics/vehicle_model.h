@@ -46,6 +46,25 @@ class VehicleModel {
     setpoint_[0] = left;
     setpoint_[1] = right;
   }
+  /// @brief Number of flippers (0 or 4), indexed [fl, fr, rl, rr].
+  int flipperCount() const { return static_cast<int>(flippers_.size()); }
+  /// @brief Sets a flipper's servo target (rad), clamped to 0.005 rad inside its joint limits;
+  /// NaN keeps it.
+  void setFlipperTarget(int index, double angle);
+  /// @brief A flipper's servo target (rad).
+  double flipperTarget(int index) const { return flippers_[index].target; }
+  /// @brief A flipper's joint angle (rad, the convention of FlipperParams).
+  double flipperAngle(int index) const;
+  /// @brief A flipper's joint rate (rad/s).
+  double flipperRate(int index) const;
+  /// @brief Torque the servo and the joint stops applied about the flipper axis in the last
+  /// step (N m).
+  double flipperTorque(int index) const;
+  /// @brief The joint limits of a flipper (rad).
+  const FlipperParams& flipperParams(int index) const { return *flippers_[index].params; }
+  /// @brief A flipper's body (its frame, carrying its wheels or belt).
+  dBodyID flipperBody(int index) const { return flippers_[index].body; }
+
   /// @brief Collides, creates this step's contacts and constraint rows, sets motors.
   virtual void prepareStep() = 0;
   /// @brief Track surface speed actually achieved (m/s) for side 0 (left) / 1 (right).
@@ -64,6 +83,10 @@ class VehicleModel {
   dBodyID chassis() const { return chassis_; }
   /// @brief Every body in snapshot order.
   const std::vector<dBodyID>& bodies() const { return bodies_; }
+  /// @brief For every body (same order), the flipper it belongs to, or -1.
+  const std::vector<int>& flipperOfBody() const { return flipper_of_body_; }
+  /// @brief Rigid motion of a flipper's bodies (base_link frame) from angle 0 to `angle`.
+  Eigen::Isometry3d flipperMotion(int index, double angle) const;
   /// @brief Rest pose of every body relative to base_link (same order as bodies()).
   const std::vector<Eigen::Isometry3d>& restPoses() const { return rest_; }
   /// @brief Every collision geom of the robot (for start-pose checks).
@@ -87,6 +110,18 @@ class VehicleModel {
   /// a separate light frame held by a fixed joint is the softest spot of a PGS solve, it sagged
   /// 2 cm under the robot's weight. Otherwise each frame is its own body fixed to the chassis.
   void buildChassisAndFrames(double frame_mass, bool merge_frames);
+  /// @brief Builds the four flipper bodies (each `mass_of(params)` kg, origin midway between
+  /// axle and tip) on hinges to the chassis at angle 0, with their servos and joint stops.
+  /// Call after buildChassisAndFrames().
+  template <typename MassOf>
+  void buildFlippers(MassOf mass_of) {
+    for (int index = 0; index < params_.flipperCount(); ++index)
+      addFlipper(index, mass_of(params_.flippers[index / 2]));
+  }
+  /// @brief Sets the servos' speed targets from the angle errors; call in prepareStep().
+  void driveFlippers();
+  /// @brief Rest pose (base_link frame) of a flipper's body.
+  const Eigen::Isometry3d& flipperRest(int index) const { return flippers_[index].rest; }
   /// @brief Contacts of `geom` against the terrain into contact_buffer_ (g1 = geom, normal
   /// pointing into the robot geom); returns the count.
   int terrainContacts(dGeomID geom);
@@ -105,9 +140,22 @@ class VehicleModel {
   dBodyID frame_[2] = {nullptr, nullptr};
   std::vector<dBodyID> bodies_;
   std::vector<Eigen::Isometry3d> rest_;
+  std::vector<int> flipper_of_body_;
+  int building_flipper_ = -1;  ///< addBody() marks new bodies as this flipper's
   std::vector<dGeomID> geoms_;
   /// @brief Moves the drive setpoints towards the commands by at most max_acceleration * dt.
   void rampSetpoints();
+
+  struct Flipper {
+    dBodyID body = nullptr;
+    dJointID hinge = nullptr;
+    dJointFeedback feedback{};
+    const FlipperParams* params = nullptr;
+    double target = 0.0;
+    Eigen::Isometry3d rest = Eigen::Isometry3d::Identity();
+  };
+  void addFlipper(int index, double mass);
+  std::vector<Flipper> flippers_;
 
   double speed_[2] = {0.0, 0.0};
   double setpoint_[2] = {0.0, 0.0};

@@ -36,7 +36,50 @@ struct TrackParams {
   double tensioner_damping = 500.0;  ///< Tensioner damping (N s/m).
 };
 
+/// @brief Which main axle a flipper pair turns about.
+enum class FlipperEnd { kFront = 0, kRear = 1 };
+
+/// @brief One flipper pair (front or rear) in base_link at flipper angle 0, mirrored to the
+/// right side (from the URDF).
+///
+/// Angle convention: 0 puts the flipper's bottom run in line with the main track's, pointing
+/// away from the body; a positive angle raises the tip (front and rear alike).
+struct FlipperParams {
+  FlipperEnd end = FlipperEnd::kFront;
+  double pivot_x = 0.25;      ///< Flipper axle (on the main axle) along the chassis (m).
+  double pivot_z = 0.0;       ///< Flipper axle height relative to base_link (m).
+  double y = 0.29;            ///< Lateral offset of the left flipper's centre plane (m).
+  double tip_x = 0.55;        ///< Tip wheel axle at angle 0 (m).
+  double tip_z = 0.0;         ///< Tip wheel axle height at angle 0 (m).
+  double base_radius = 0.08;  ///< Big wheel on the main axle (m).
+  double tip_radius = 0.04;   ///< Tip wheel (m).
+  double width = 0.05;        ///< Flipper track width (m).
+  double mass = 1.0;          ///< Flipper frame with its wheels (kg), belt elements excluded.
+  double lower = -1.0;        ///< Joint limit (rad).
+  double upper = 1.5;         ///< Joint limit (rad).
+
+  /// @brief +1 for front flippers, -1 for rear: the tip's direction along the chassis x.
+  double direction() const { return end == FlipperEnd::kFront ? 1.0 : -1.0; }
+  /// @brief Distance from the axle to the tip wheel axle (m).
+  double length() const;
+};
+
+/// @brief The flipper tracks and servos (config/robot.yaml `flippers:`), shared by all four.
+struct FlipperDrive {
+  int element_count = 24;      ///< Chain elements per flipper track.
+  double element_mass = 0.06;  ///< One element with its grouser (kg).
+  double tension = 200.0;      ///< Flipper chain pretension (N).
+  double max_torque = 30.0;    ///< Servo torque limit (N m).
+  double max_speed = 0.8;      ///< Servo speed limit (rad/s).
+  double servo_gain = 8.0;     ///< Servo speed command per radian of error (1/s).
+  double default_front = 0.0;  ///< Front target until commanded otherwise (rad).
+  double default_rear = 0.0;   ///< Rear target until commanded otherwise (rad).
+};
+
 /// @brief The whole vehicle: chassis box, track side frames, wheels (from the URDF) and tracks.
+///
+/// The in-class defaults are the flipper-less robot (config/robot_flipperless.yaml); the
+/// default robot with four flippers comes from config/robot.yaml and its URDF.
 struct VehicleParams {
   double chassis_length = 0.40;  ///< Chassis box along x (m).
   double chassis_width = 0.32;   ///< Chassis box along y (m).
@@ -51,7 +94,12 @@ struct VehicleParams {
       {WheelRole::kIdler, 0.28, 0.10, 0.08, 1.5},
   };
   TrackParams track;
+  /// Flipper pairs: none, or front and rear (in that order); each mirrored to both sides.
+  std::vector<FlipperParams> flippers;
+  FlipperDrive flipper;
 
+  /// @brief Number of flippers (0 or 4), indexed end * 2 + side: [fl, fr, rl, rr].
+  int flipperCount() const { return 2 * static_cast<int>(flippers.size()); }
   /// @brief Chain pitch radius: wheel radius plus half the plate thickness (m).
   double pitchRadius() const;
   /// @brief Distance from base_link down to the grouser tips of the lowest run (m, positive).
@@ -63,6 +111,9 @@ struct VehicleParams {
 /// @brief Throws Error(kInvalidInput) naming the first bad parameter (zero elements, negative
 /// radius, elements longer than the pitch or the wheel circumference, ...).
 void validate(const VehicleParams& params);
+
+/// @brief Flipper names in index order: front_left, front_right, rear_left, rear_right.
+const char* flipperName(int index);
 
 /// @brief Text name of a wheel role ("sprocket", "idler", "road_wheel").
 std::string toString(WheelRole role);

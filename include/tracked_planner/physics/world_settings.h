@@ -51,6 +51,15 @@ struct WorldSettings {
   ContactMaterial default_material{0.6, 0.6, 0.2, 1e-5};
 };
 
+/// @brief The settings for an ODE world stepping at step / substeps that keep the stiffness
+/// and damping the ERP/CFM pairs mean at `step`.
+///
+/// ODE's ERP and CFM are per step: a spring k with damper c is ERP = h k / (h k + c),
+/// CFM = 1 / (h k + c). Keeping the numbers at a smaller h would make every joint and contact
+/// `substeps` times stiffer; this recomputes them from k and c for the global pair and every
+/// material. `substeps` = 1 returns the settings unchanged.
+WorldSettings substepSettings(const WorldSettings& settings, int substeps);
+
 /// @brief Throws Error(kInvalidInput) naming the first bad value.
 void validate(const WorldSettings& settings);
 

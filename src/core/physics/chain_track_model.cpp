@@ -14,6 +14,11 @@ bool aabbOverlap(dGeomID a, dGeomID b) {
          y[4] <= x[5];
 }
 
+// The chain model splits a flipper's mass between its frame and its two wheels.
+constexpr double kFlipperFrameShare = 0.7;
+constexpr double kFlipperBaseWheelShare = 0.2;
+constexpr double kFlipperTipWheelShare = 0.1;
+
 }  // namespace
 
 ChainTrackModel::ChainTrackModel(OdeWorld& world, OctreeTerrain& terrain,
@@ -22,130 +27,200 @@ ChainTrackModel::ChainTrackModel(OdeWorld& world, OctreeTerrain& terrain,
   const VehicleParams& p = params_;
   const TrackParams& t = p.track;
   buildChassisAndFrames(t.track_body_mass, true);
-
-  std::vector<Eigen::Vector2d> centres;
-  for (const WheelParams& w : p.wheels)
-    centres.emplace_back(w.x, w.z);
-  const TrackPath path(centres, p.pitchRadius());
-  const std::vector<Eigen::Vector2d> hinges = path.chainHinges(t.element_count, &pitch_);
-  const double element_length = t.element_length > 0.0 ? t.element_length : 0.95 * pitch_;
-  // The wheels touch the middle of each chord wrapped around them, minus a little clearance.
-  const double half_angle = std::asin(std::min(1.0, 0.5 * pitch_ / p.pitchRadius()));
-  const double wheel_contact_radius =
-      p.pitchRadius() * std::cos(half_angle) - 0.5 * t.element_thickness - 5e-4;
-  // Bottom runs are driven at the contact radius, wrapped elements at the pitch radius; the
-  // chain runs between the two (measured on flat ground), so convert with their mean.
-  drive_radius_ = 0.5 * (wheel_contact_radius + p.pitchRadius());
-
+  // Loops hold joint feedback structs that ODE points into: the vector never reallocates.
+  pairs_.reserve(1 + p.flippers.size());
+  LoopSpec main[2];
   for (int side = 0; side < 2; ++side) {
-    const double y = sideSign(side) * p.track_y;
-    // Wheels: ODE cylinders lie along their body z, so turn body z onto the lateral axis.
-    const Eigen::Matrix3d wheel_rot =
-        Eigen::AngleAxisd(M_PI / 2.0, Eigen::Vector3d::UnitX()).toRotationMatrix();
-    for (const WheelParams& w : p.wheels) {
-      Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
-      pose.linear() = wheel_rot;
-      pose.translation() = Eigen::Vector3d(w.x, y, w.z);
-      dMass m;
-      dMassSetCylinderTotal(&m, w.mass, 3, w.radius, t.width);
-      Wheel wheel;
-      wheel.role = w.role;
-      wheel.body = addBody(pose, m);
-      wheel.geom = addCylinder(wheel.body, wheel_contact_radius, t.width);
-      if (w.role == WheelRole::kIdler) {
-        // Tensioner: a hinge2 whose suspension (along axis 1, the idler's travel away from the
-        // other axles) is a spring-damper; its rest point lies tension/stiffness further out,
-        // so the chain built around the nominal idler position starts pretensioned.
-        Eigen::Vector2d centroid = Eigen::Vector2d::Zero();
-        for (const Eigen::Vector2d& c : centres)
-          centroid += c / static_cast<double>(centres.size());
-        const Eigen::Vector2d dir = (Eigen::Vector2d(w.x, w.z) - centroid).normalized();
-        const double preload = t.tension / t.tensioner_stiffness;
-        const Eigen::Vector3d out(w.x + preload * dir.x(), y, w.z + preload * dir.y());
-        dBodySetPosition(wheel.body, out.x(), out.y(), out.z());
-        wheel.hinge = dJointCreateHinge2(world_.world(), nullptr);
-        dJointAttach(wheel.hinge, frame_[side], wheel.body);
-        dJointSetHinge2Anchor(wheel.hinge, out.x(), out.y(), out.z());
-        const dReal axis1[3] = {dir.x(), 0.0, dir.y()};
-        const dReal axis2[3] = {0.0, 1.0, 0.0};
-        dJointSetHinge2Axes(wheel.hinge, axis1, axis2);
-        dJointSetHinge2Param(wheel.hinge, dParamLoStop, 0.0);
-        dJointSetHinge2Param(wheel.hinge, dParamHiStop, 0.0);
-        const double h = world_.settings().step;
-        const double hk = h * t.tensioner_stiffness;
-        dJointSetHinge2Param(wheel.hinge, dParamSuspensionERP, hk / (hk + t.tensioner_damping));
-        dJointSetHinge2Param(wheel.hinge, dParamSuspensionCFM, 1.0 / (hk + t.tensioner_damping));
-        dBodySetPosition(wheel.body, w.x, y, w.z);
-        tensioners_.push_back(wheel.hinge);
-      } else {
-        wheel.hinge = dJointCreateHinge(world_.world(), nullptr);
-        dJointAttach(wheel.hinge, wheel.body, frame_[side]);
-        dJointSetHingeAnchor(wheel.hinge, w.x, y, w.z);
-        dJointSetHingeAxis(wheel.hinge, 0.0, 1.0, 0.0);
-        if (w.role == WheelRole::kSprocket) {
-          sprocket_[side] = wheel.hinge;
-          dJointSetHingeParam(wheel.hinge, dParamFMax, t.max_torque);
-          dJointSetHingeParam(wheel.hinge, dParamVel, 0.0);
-        }
+    LoopSpec& s = main[side];
+    s.carrier = frame_[side];
+    s.carrier_rest = Eigen::Vector3d::Zero();
+    s.y = sideSign(side) * p.track_y;
+    for (const WheelParams& w : p.wheels)
+      s.wheels.push_back({w.role, w.x, w.z, w.radius, w.mass});
+    s.element_count = t.element_count;
+    s.element_mass = t.element_mass;
+    s.width = t.width;
+    s.tension = t.tension;
+    s.drive_torque = t.max_torque;
+  }
+  buildPair(main);
+
+  buildFlippers([](const FlipperParams& f) { return kFlipperFrameShare * f.mass; });
+  for (int end = 0; end * 2 < flipperCount(); ++end) {
+    LoopSpec spec[2];
+    for (int side = 0; side < 2; ++side) {
+      const int index = end * 2 + side;
+      spec[side].flipper = index;
+      const FlipperParams& f = flipperParams(index);
+      LoopSpec& s = spec[side];
+      s.carrier = flipperBody(index);
+      s.carrier_rest = flipperRest(index).translation();
+      s.y = s.carrier_rest.y();
+      s.wheels = {
+          {WheelRole::kSprocket, f.pivot_x, f.pivot_z, f.base_radius,
+           kFlipperBaseWheelShare * f.mass},
+          {WheelRole::kIdler, f.tip_x, f.tip_z, f.tip_radius, kFlipperTipWheelShare * f.mass}};
+      s.element_count = p.flipper.element_count;
+      s.element_mass = p.flipper.element_mass;
+      s.width = f.width;
+      s.tension = p.flipper.tension;
+      s.drive_torque = t.max_torque;
+    }
+    buildPair(spec);
+  }
+  for (LoopPair& pair : pairs_) {
+    for (Loop& loop : pair.loop) {
+      if (loop.tensioner) dJointSetFeedback(loop.tensioner, &loop.tensioner_feedback);
+    }
+  }
+}
+
+std::vector<Eigen::Vector2d> ChainTrackModel::buildLoopBodies(const LoopSpec& spec, Loop* loop) {
+  const TrackParams& t = params_.track;
+  std::vector<Eigen::Vector2d> centres;
+  std::vector<double> radii;
+  for (const WheelSpec& w : spec.wheels) {
+    centres.emplace_back(w.x, w.z);
+    radii.push_back(w.radius + 0.5 * t.element_thickness);  // the chain's pitch line
+  }
+  const TrackPath path(centres, radii);
+  const std::vector<Eigen::Vector2d> hinges = path.chainHinges(spec.element_count, &loop->pitch);
+  const double pitch = loop->pitch;
+  const double element_length = t.element_length > 0.0 ? t.element_length : 0.95 * pitch;
+  loop->carrier = spec.carrier;
+  building_flipper_ = spec.flipper;
+  const double y = spec.y;
+  // Wheels: ODE cylinders lie along their body z, so turn body z onto the lateral axis.
+  const Eigen::Matrix3d wheel_rot =
+      Eigen::AngleAxisd(M_PI / 2.0, Eigen::Vector3d::UnitX()).toRotationMatrix();
+  for (const WheelSpec& w : spec.wheels) {
+    // The wheel touches the middle of each chord wrapped around it, minus a little clearance.
+    const double pitch_radius = w.radius + 0.5 * t.element_thickness;
+    const double half_angle = std::asin(std::min(1.0, 0.5 * pitch / pitch_radius));
+    const double contact_radius =
+        pitch_radius * std::cos(half_angle) - 0.5 * t.element_thickness - 5e-4;
+    Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+    pose.linear() = wheel_rot;
+    pose.translation() = Eigen::Vector3d(w.x, y, w.z);
+    dMass m;
+    dMassSetCylinderTotal(&m, w.mass, 3, w.radius, spec.width);
+    Wheel wheel;
+    wheel.role = w.role;
+    wheel.body = addBody(pose, m);
+    wheel.geom = addCylinder(wheel.body, contact_radius, spec.width);
+    if (w.role == WheelRole::kIdler) {
+      // Tensioner: a hinge2 whose suspension (along axis 1, the idler's travel away from the
+      // other axles) is a spring-damper; its rest point lies tension/stiffness further out,
+      // so the chain built around the nominal idler position starts pretensioned.
+      Eigen::Vector2d centroid = Eigen::Vector2d::Zero();
+      for (const Eigen::Vector2d& c : centres)
+        centroid += c / static_cast<double>(centres.size());
+      const Eigen::Vector2d dir = (Eigen::Vector2d(w.x, w.z) - centroid).normalized();
+      const double preload = spec.tension / t.tensioner_stiffness;
+      const Eigen::Vector3d out(w.x + preload * dir.x(), y, w.z + preload * dir.y());
+      dBodySetPosition(wheel.body, out.x(), out.y(), out.z());
+      wheel.hinge = dJointCreateHinge2(world_.world(), nullptr);
+      dJointAttach(wheel.hinge, spec.carrier, wheel.body);
+      dJointSetHinge2Anchor(wheel.hinge, out.x(), out.y(), out.z());
+      const dReal axis1[3] = {dir.x(), 0.0, dir.y()};
+      const dReal axis2[3] = {0.0, 1.0, 0.0};
+      dJointSetHinge2Axes(wheel.hinge, axis1, axis2);
+      dJointSetHinge2Param(wheel.hinge, dParamLoStop, 0.0);
+      dJointSetHinge2Param(wheel.hinge, dParamHiStop, 0.0);
+      const double h = world_.settings().step;
+      const double hk = h * t.tensioner_stiffness;
+      dJointSetHinge2Param(wheel.hinge, dParamSuspensionERP, hk / (hk + t.tensioner_damping));
+      dJointSetHinge2Param(wheel.hinge, dParamSuspensionCFM, 1.0 / (hk + t.tensioner_damping));
+      dBodySetPosition(wheel.body, w.x, y, w.z);
+      if (!loop->tensioner) {
+        loop->tensioner = wheel.hinge;
+        loop->tensioner_axis = Eigen::Vector3d(dir.x(), 0.0, dir.y());
       }
-      wheels_[side].push_back(wheel);
+    } else {
+      wheel.hinge = dJointCreateHinge(world_.world(), nullptr);
+      dJointAttach(wheel.hinge, wheel.body, spec.carrier);
+      dJointSetHingeAnchor(wheel.hinge, w.x, y, w.z);
+      dJointSetHingeAxis(wheel.hinge, 0.0, 1.0, 0.0);
+      if (w.role == WheelRole::kSprocket) {
+        loop->sprocket = wheel.hinge;
+        // Bottom runs are driven at the contact radius, wrapped elements at the pitch radius;
+        // the chain runs between the two (measured on flat ground), so convert with their mean.
+        loop->drive_radius = 0.5 * (contact_radius + pitch_radius);
+        dJointSetHingeParam(wheel.hinge, dParamFMax, spec.drive_torque);
+        dJointSetHingeParam(wheel.hinge, dParamVel, 0.0);
+      }
     }
-    // Elements: origin on the pitch line mid-chord, x along the chain (counter-clockwise seen
-    // from +y), z outward (grouser side), y = -world y for every element.
-    const int n = t.element_count;
-    dMass em;
-    dMassSetBoxTotal(&em, t.element_mass, element_length, t.width,
-                     t.element_thickness + t.grouser_height);
-    for (int i = 0; i < n; ++i) {
-      const Eigen::Vector2d& a = hinges[i];
-      const Eigen::Vector2d& b = hinges[(i + 1) % n];
-      const Eigen::Vector2d d = (b - a).normalized();
-      Eigen::Matrix3d r;
-      r.col(0) = Eigen::Vector3d(d.x(), 0.0, d.y());
-      r.col(2) = Eigen::Vector3d(d.y(), 0.0, -d.x());
-      r.col(1) = r.col(2).cross(r.col(0));
-      Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
-      pose.linear() = r;
-      const Eigen::Vector2d mid = 0.5 * (a + b);
-      pose.translation() = Eigen::Vector3d(mid.x(), y, mid.y());
-      Element e;
-      e.body = addBody(pose, em);
-      e.plate = addBox(e.body, Eigen::Vector3d(element_length, t.width, t.element_thickness),
-                       Eigen::Vector3d::Zero());
-      e.grouser =
-          t.grouser_height > 0.0
-              ? addBox(e.body, Eigen::Vector3d(t.grouser_thickness, t.width, t.grouser_height),
-                       Eigen::Vector3d(0.0, 0.0, 0.5 * (t.element_thickness + t.grouser_height)))
-              : nullptr;
-      chain_[side].push_back(e);
-      elements_[side].push_back(e.body);
-    }
+    loop->wheels.push_back(wheel);
+  }
+  // Elements: origin on the pitch line mid-chord, x along the chain (counter-clockwise seen
+  // from +y), z outward (grouser side), y = -world y for every element.
+  const int n = spec.element_count;
+  dMass em;
+  dMassSetBoxTotal(&em, spec.element_mass, element_length, spec.width,
+                   t.element_thickness + t.grouser_height);
+  for (int i = 0; i < n; ++i) {
+    const Eigen::Vector2d& a = hinges[i];
+    const Eigen::Vector2d& b = hinges[(i + 1) % n];
+    const Eigen::Vector2d d = (b - a).normalized();
+    Eigen::Matrix3d r;
+    r.col(0) = Eigen::Vector3d(d.x(), 0.0, d.y());
+    r.col(2) = Eigen::Vector3d(d.y(), 0.0, -d.x());
+    r.col(1) = r.col(2).cross(r.col(0));
+    Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+    pose.linear() = r;
+    const Eigen::Vector2d mid = 0.5 * (a + b);
+    pose.translation() = Eigen::Vector3d(mid.x(), y, mid.y());
+    Element e;
+    e.body = addBody(pose, em);
+    e.plate = addBox(e.body, Eigen::Vector3d(element_length, spec.width, t.element_thickness),
+                     Eigen::Vector3d::Zero());
+    e.grouser =
+        t.grouser_height > 0.0
+            ? addBox(e.body, Eigen::Vector3d(t.grouser_thickness, spec.width, t.grouser_height),
+                     Eigen::Vector3d(0.0, 0.0, 0.5 * (t.element_thickness + t.grouser_height)))
+            : nullptr;
+    loop->chain.push_back(e);
+    loop->links.push_back(e.body);
+  }
+  building_flipper_ = -1;
+  return hinges;
+}
+
+void ChainTrackModel::buildPair(const LoopSpec spec[2]) {
+  pairs_.emplace_back();
+  LoopPair& pair = pairs_.back();
+  std::vector<Eigen::Vector2d> hinges[2];
+  for (int side = 0; side < 2; ++side) {
+    pair.loop[side].side = side;
+    hinges[side] = buildLoopBodies(spec[side], &pair.loop[side]);
   }
   // Joints of the two tracks are created interleaved link by link, like the per-step rows in
   // prepareStep(): QuickStep sweeps joints in list order, and all of one track first biases
   // the solution towards it (a straight run then curves).
-  const int n = t.element_count;
-  planar_.resize(2 * n);
+  const int n = spec[0].element_count;
+  const double max_backbend = params_.track.max_backbend;
   for (int i = 0; i < n; ++i) {
     for (int side = 0; side < 2; ++side) {
-      const double y = sideSign(side) * p.track_y;
-      planar_[side * n + i] = std::make_unique<PlanarJoint>(
-          world_.world(), chain_[side][i].body, frame_[side], Eigen::Vector3d(0.0, -1.0, 0.0),
-          Eigen::Vector3d(0.0, y, 0.0), Eigen::Vector3d(0.0, 1.0, 0.0));
-      const Eigen::Vector2d& h = hinges[(i + 1) % n];
+      const LoopSpec& s = spec[side];
+      Loop& loop = pair.loop[side];
+      const std::vector<Eigen::Vector2d>& h = hinges[side];
+      planar_.push_back(std::make_unique<PlanarJoint>(
+          world_.world(), loop.chain[i].body, s.carrier, Eigen::Vector3d(0.0, -1.0, 0.0),
+          Eigen::Vector3d(0.0, s.y - s.carrier_rest.y(), 0.0), Eigen::Vector3d(0.0, 1.0, 0.0)));
+      const Eigen::Vector2d& at = h[(i + 1) % n];
       dJointID hinge = dJointCreateHinge(world_.world(), nullptr);
-      dJointAttach(hinge, chain_[side][i].body, chain_[side][(i + 1) % n].body);
-      dJointSetHingeAnchor(hinge, h.x(), y, h.y());
+      dJointAttach(hinge, loop.chain[i].body, loop.chain[(i + 1) % n].body);
+      dJointSetHingeAnchor(hinge, at.x(), s.y, at.y());
       dJointSetHingeAxis(hinge, 0.0, 1.0, 0.0);
       // Links bend freely around the wheels but resist backbend, as real track links do: an
       // unsupported run otherwise folds around a step edge like a rope. ODE measures the angle
       // from the built pose, positive when the chain wraps further (convex).
-      const Eigen::Vector2d d0 = (hinges[(i + 1) % n] - hinges[i]).normalized();
-      const Eigen::Vector2d d1 = (hinges[(i + 2) % n] - hinges[(i + 1) % n]).normalized();
+      const Eigen::Vector2d d0 = (h[(i + 1) % n] - h[i]).normalized();
+      const Eigen::Vector2d d1 = (h[(i + 2) % n] - h[(i + 1) % n]).normalized();
       const double bend0 = std::atan2(d0.x() * d1.y() - d0.y() * d1.x(), d0.dot(d1));
-      dJointSetHingeParam(hinge, dParamLoStop, -t.max_backbend - bend0);
+      dJointSetHingeParam(hinge, dParamLoStop, -max_backbend - bend0);
       dJointSetHingeParam(hinge, dParamHiStop, 0.5 * M_PI - bend0);
-      hinges_.push_back(hinge);
+      loop.hinges.push_back(hinge);
     }
   }
 }
@@ -154,62 +229,78 @@ void ChainTrackModel::prepareStep() {
   const WorldSettings& ws = world_.settings();
   const double fps = 1.0 / ws.step;
   rampSetpoints();
-  for (int side = 0; side < 2; ++side) {
-    // Forward track speed turns the sprocket about +y (the bottom run moves backwards).
-    dJointSetHingeParam(sprocket_[side], dParamVel, setpoint_[side] / drive_radius_);
+  driveFlippers();
+  // Forward track speed turns each sprocket about +y (the bottom run moves backwards); the
+  // flippers' belts run with their side's main track.
+  for (const LoopPair& pair : pairs_) {
+    for (const Loop& loop : pair.loop)
+      dJointSetHingeParam(loop.sprocket, dParamVel, setpoint_[loop.side] / loop.drive_radius);
   }
-  // Rows of the left and right tracks are interleaved link by link: QuickStep sweeps rows in
-  // creation order, and one track entirely first biases the solution towards it (the robot
-  // then drifts to one side).
-  const int n_links = static_cast<int>(chain_[0].size());
-  for (int i = 0; i < n_links; ++i) {
-    for (int side = 0; side < 2; ++side)
-      planar_[side * n_links + i]->addRows(world_.stepGroup(), fps, ws.erp);
-  }
+  // Rows of the left and right tracks are interleaved link by link (as created): QuickStep
+  // sweeps rows in creation order, and one track entirely first biases the solution towards it
+  // (the robot then drifts to one side).
+  for (const auto& joint : planar_)
+    joint->addRows(world_.stepGroup(), fps, ws.erp);
 
   const int chassis_hits = terrainContacts(chassis_geom_);
   chassis_contact_ = chassis_hits > 0;
   addTerrainContacts(chassis_hits, chassis_, ws.chassis_terrain, nullptr);
   wheel_contact_ = false;
-  for (size_t k = 0; k < wheels_[0].size(); ++k) {
-    for (int side = 0; side < 2; ++side) {
-      const Wheel& w = wheels_[side][k];
-      const int n = terrainContacts(w.geom);
-      if (n > 0) {
-        wheel_contact_ = true;
-        addTerrainContacts(n, w.body, ws.default_material, nullptr);
+  for (const LoopPair& pair : pairs_) {
+    for (size_t k = 0; k < pair.loop[0].wheels.size(); ++k) {
+      for (const Loop& loop : pair.loop) {
+        const Wheel& w = loop.wheels[k];
+        const int n = terrainContacts(w.geom);
+        if (n > 0) {
+          wheel_contact_ = true;
+          addTerrainContacts(n, w.body, ws.default_material, nullptr);
+        }
       }
     }
   }
-  for (int i = 0; i < n_links; ++i) {
-    for (int side = 0; side < 2; ++side) {
-      const Element& e = chain_[side][i];
-      const Eigen::Vector3d along = bodyRotation(e.body).col(0);
-      for (dGeomID g : {e.grouser, e.plate}) {
-        if (!g) continue;
-        // Grousers are smaller than a voxel: they must not hook the voxel staircase of a slope.
-        terrain_.setNormalMode(g == e.grouser ? OctreeTerrain::NormalMode::kSurface
-                                              : OctreeTerrain::NormalMode::kKeepRobotFaces);
-        const int n = terrainContacts(g);
-        if (n > 0) addTerrainContacts(n, e.body, ws.track_terrain, &along);
-      }
-      terrain_.setNormalMode(OctreeTerrain::NormalMode::kKeepRobotFaces);
-      for (const Wheel& w : wheels_[side]) {
-        if (!aabbOverlap(w.geom, e.plate)) continue;
-        const int n = dCollide(w.geom, e.plate, 4, contact_buffer_.data(), sizeof(dContactGeom));
-        // The sprocket's teeth engage the links (high friction proportional to the contact
-        // force, so a link lifting off is released); idlers and road wheels roll on them.
-        const ContactMaterial& m =
-            w.role == WheelRole::kSprocket ? ws.sprocket_link : ws.wheel_track;
-        for (int c = 0; c < n; ++c)
-          world_.addContact(contact_buffer_[c], w.body, e.body, m);
+  for (const LoopPair& pair : pairs_) {
+    const size_t n_links = pair.loop[0].chain.size();
+    for (size_t i = 0; i < n_links; ++i) {
+      for (const Loop& loop : pair.loop) {
+        const Element& e = loop.chain[i];
+        const Eigen::Vector3d along = bodyRotation(e.body).col(0);
+        for (dGeomID g : {e.grouser, e.plate}) {
+          if (!g) continue;
+          // Grousers are smaller than a voxel: they must not hook the voxel staircase of a
+          // slope.
+          terrain_.setNormalMode(g == e.grouser ? OctreeTerrain::NormalMode::kSurface
+                                                : OctreeTerrain::NormalMode::kKeepRobotFaces);
+          const int n = terrainContacts(g);
+          if (n > 0) addTerrainContacts(n, e.body, ws.track_terrain, &along);
+        }
+        terrain_.setNormalMode(OctreeTerrain::NormalMode::kKeepRobotFaces);
+        for (const Wheel& w : loop.wheels) {
+          if (!aabbOverlap(w.geom, e.plate)) continue;
+          const int n = dCollide(w.geom, e.plate, 4, contact_buffer_.data(), sizeof(dContactGeom));
+          // The sprocket's teeth engage the links (high friction proportional to the contact
+          // force, so a link lifting off is released); idlers and road wheels roll on them.
+          const ContactMaterial& m =
+              w.role == WheelRole::kSprocket ? ws.sprocket_link : ws.wheel_track;
+          for (int c = 0; c < n; ++c)
+            world_.addContact(contact_buffer_[c], w.body, e.body, m);
+        }
       }
     }
   }
 }
 
 double ChainTrackModel::achievedTrackSpeed(int side) const {
-  return dJointGetHingeAngleRate(sprocket_[side]) * drive_radius_;
+  const Loop& loop = pairs_.front().loop[side];
+  return dJointGetHingeAngleRate(loop.sprocket) * loop.drive_radius;
+}
+
+double ChainTrackModel::tensionerForce(int index) const {
+  const Loop& loop = pairs_[index / 2].loop[index % 2];
+  if (!loop.tensioner) return 0.0;
+  const Eigen::Vector3d axis = bodyRotation(loop.carrier) * loop.tensioner_axis;
+  const dJointFeedback& f = loop.tensioner_feedback;
+  // Body 2 is the idler: the force the tensioner puts on it along its travel.
+  return f.f2[0] * axis.x() + f.f2[1] * axis.y() + f.f2[2] * axis.z();
 }
 
 void ChainTrackModel::planarErrors(double* offset, double* angle) const {
@@ -221,9 +312,9 @@ void ChainTrackModel::planarErrors(double* offset, double* angle) const {
   }
 }
 
-double ChainTrackModel::maxHingeError() const {
+double ChainTrackModel::loopHingeError(int index) const {
   double worst = 0.0;
-  for (dJointID h : hinges_) {
+  for (dJointID h : pairs_[index / 2].loop[index % 2].hinges) {
     dVector3 a1, a2;
     dJointGetHingeAnchor(h, a1);
     dJointGetHingeAnchor2(h, a2);
@@ -234,10 +325,19 @@ double ChainTrackModel::maxHingeError() const {
   return worst;
 }
 
+double ChainTrackModel::maxHingeError() const {
+  double worst = 0.0;
+  for (int loop = 0; loop < loopCount(); ++loop)
+    worst = std::max(worst, loopHingeError(loop));
+  return worst;
+}
+
 bool ChainTrackModel::isWheel(dBodyID body) const {
-  for (int side = 0; side < 2; ++side) {
-    for (const Wheel& w : wheels_[side]) {
-      if (w.body == body) return true;
+  for (const LoopPair& pair : pairs_) {
+    for (const Loop& loop : pair.loop) {
+      for (const Wheel& w : loop.wheels) {
+        if (w.body == body) return true;
+      }
     }
   }
   return false;

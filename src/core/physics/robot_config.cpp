@@ -92,6 +92,23 @@ const YamlFields<TrackParams>& trackFields() {
   return table;
 }
 
+const YamlFields<FlipperDrive>& flipperFields() {
+  using F = FlipperDrive;
+  static const YamlFields<F> table = [] {
+    YamlFields<F> f;
+    f.add("element_count", &F::element_count);
+    f.add("element_mass", &F::element_mass);
+    f.add("tension", &F::tension);
+    f.add("max_torque", &F::max_torque);
+    f.add("max_speed", &F::max_speed);
+    f.add("servo_gain", &F::servo_gain);
+    f.add("default_front", &F::default_front);
+    f.add("default_rear", &F::default_rear);
+    return f;
+  }();
+  return table;
+}
+
 // The file's top level: the URDF it names and the sections.
 struct RobotYaml {
   std::string urdf;
@@ -104,6 +121,7 @@ const YamlFields<RobotYaml>& robotFields() {
     YamlFields<R> f;
     f.add("urdf", &R::urdf);
     f.addSection("track", trackFields(), [](R& r) { return &r.config.vehicle.track; });
+    f.addSection("flippers", flipperFields(), [](R& r) { return &r.config.vehicle.flipper; });
     f.addSection("world", worldFields(), [](R& r) { return &r.config.world; });
     return f;
   }();
@@ -117,6 +135,99 @@ WheelRole roleOf(const std::string& name, bool* ok) {
   if (name.find("road_wheel") != std::string::npos) return WheelRole::kRoadWheel;
   *ok = false;
   return WheelRole::kRoadWheel;
+}
+
+struct FoundFlipper {
+  FlipperParams params;
+  std::string name;
+};
+
+// A flipper joint: revolute from base_link, axis -y at the front and +y at the rear (a positive
+// angle raises the tip), child link with two cylinder collisions (big wheel at the joint, tip
+// wheel beyond it) in the joint frame at angle 0.
+FoundFlipper readFlipper(const urdf::ModelInterface& model, const urdf::Joint& joint) {
+  const std::string& name = joint.name;
+  if (joint.type != urdf::Joint::REVOLUTE || !joint.limits)
+    fail("URDF flipper joint " + name + " must be revolute with limits");
+  const urdf::Pose& o = joint.parent_to_joint_origin_transform;
+  double roll, pitch, yaw;
+  o.rotation.getRPY(roll, pitch, yaw);
+  if (std::abs(roll) + std::abs(pitch) + std::abs(yaw) > 1e-9)
+    fail("URDF flipper joint " + name + " must not rotate its frame (rpy 0 0 0)");
+  FoundFlipper found;
+  found.name = name;
+  FlipperParams& f = found.params;
+  f.end = o.position.x > 0.0 ? FlipperEnd::kFront : FlipperEnd::kRear;
+  if (std::abs(joint.axis.x) > 1e-9 || std::abs(joint.axis.z) > 1e-9 ||
+      std::abs(joint.axis.y + f.direction()) > 1e-9) {
+    fail("URDF flipper joint " + name + " needs axis " +
+         (f.end == FlipperEnd::kFront ? "0 -1 0 (front)" : "0 1 0 (rear)") +
+         " so that a positive angle raises the tip");
+  }
+  f.pivot_x = o.position.x;
+  f.pivot_z = o.position.z;
+  f.y = o.position.y;
+  f.lower = joint.limits->lower;
+  f.upper = joint.limits->upper;
+  urdf::LinkConstSharedPtr link = model.getLink(joint.child_link_name);
+  std::vector<std::pair<urdf::Vector3, double>> wheels;  // (origin, radius)
+  for (const urdf::CollisionSharedPtr& c : link->collision_array) {
+    if (!c->geometry || c->geometry->type != urdf::Geometry::CYLINDER) continue;
+    const auto* cyl = dynamic_cast<const urdf::Cylinder*>(c->geometry.get());
+    wheels.emplace_back(c->origin.position, cyl->radius);
+    f.width = cyl->length;
+  }
+  if (wheels.size() != 2)
+    fail("URDF flipper " + link->name + " needs two cylinder collisions (big wheel, tip wheel)");
+  auto dist = [](const urdf::Vector3& v) { return std::hypot(v.x, v.z); };
+  if (dist(wheels[0].first) > dist(wheels[1].first)) std::swap(wheels[0], wheels[1]);
+  if (dist(wheels[0].first) > 1e-6 || std::abs(wheels[0].first.y) > 1e-6 ||
+      std::abs(wheels[1].first.y) > 1e-6) {
+    fail("URDF flipper " + link->name + ": its big wheel must sit on the joint axis");
+  }
+  f.base_radius = wheels[0].second;
+  f.tip_radius = wheels[1].second;
+  f.tip_x = f.pivot_x + wheels[1].first.x;
+  f.tip_z = f.pivot_z + wheels[1].first.z;
+  f.mass = link->inertial ? link->inertial->mass : 1.0;
+  return found;
+}
+
+bool sameFlipper(const FlipperParams& l, const FlipperParams& r) {
+  auto same = [](double a, double b) { return std::abs(a - b) <= 1e-6; };
+  return same(l.pivot_x, r.pivot_x) && same(l.pivot_z, r.pivot_z) && same(l.y, -r.y) &&
+         same(l.tip_x, r.tip_x) && same(l.tip_z, r.tip_z) && same(l.base_radius, r.base_radius) &&
+         same(l.tip_radius, r.tip_radius) && same(l.width, r.width) && same(l.mass, r.mass) &&
+         same(l.lower, r.lower) && same(l.upper, r.upper);
+}
+
+void applyUrdfFlippers(const urdf::ModelInterface& model, const std::string& urdf_path,
+                       VehicleParams* vehicle) {
+  // [end][side]
+  std::vector<FoundFlipper> found[2][2];
+  for (const auto& kv : model.joints_) {
+    const urdf::Joint& joint = *kv.second;
+    if (joint.parent_link_name != "base_link" ||
+        joint.child_link_name.find("flipper") == std::string::npos) {
+      continue;
+    }
+    FoundFlipper f = readFlipper(model, joint);
+    found[static_cast<int>(f.params.end)][f.params.y > 0.0 ? 0 : 1].push_back(f);
+  }
+  vehicle->flippers.clear();
+  int count = 0;
+  for (auto& end : found)
+    for (auto& side : end)
+      count += static_cast<int>(side.size());
+  if (count == 0) return;
+  for (auto& end : found) {
+    if (end[0].size() != 1 || end[1].size() != 1)
+      fail("URDF " + urdf_path + " needs exactly four flippers (front/rear, left/right) or none");
+    if (!sameFlipper(end[0][0].params, end[1][0].params))
+      fail("URDF flippers " + end[0][0].name + " and " + end[1][0].name +
+           " do not mirror each other");
+    vehicle->flippers.push_back(end[0][0].params);
+  }
 }
 
 }  // namespace
@@ -187,6 +298,7 @@ void applyUrdf(const std::string& urdf_path, VehicleParams* vehicle) {
     vehicle->wheels.push_back(l);
   }
   vehicle->track_y = left.front().y;
+  applyUrdfFlippers(*model, urdf_path, vehicle);
 }
 
 RobotConfig loadRobotConfig(const std::string& yaml_path, const std::string& urdf_path) {

@@ -15,6 +15,8 @@ namespace {
 
 constexpr size_t kHeader = Simulation::kSnapshotHeader;
 constexpr size_t kPerBody = Simulation::kSnapshotPerBody;
+// A flipper this close to a joint stop (rad) is reported as at its limit.
+constexpr double kFlipperLimitMargin = 0.01;
 
 [[noreturn]] void invalidStart(const std::string& what) {
   throw Error(Status::kInvalidStart, what);
@@ -29,11 +31,10 @@ Simulation::Simulation(std::shared_ptr<const octomap::OcTree> map, const Vehicle
   validate(vehicle_);
   validate(settings_);
   // The chain may integrate in substeps: its world (and so its planar rows, tensioner and drive
-  // ramp, which read the world's step) runs at step / chain_substeps.
+  // ramp, which read the world's step) runs at step / chain_substeps, with ERP/CFM rescaled to
+  // the stiffness and damping they mean at the full step.
   substeps_ = model == ModelType::kChain ? settings_.chain_substeps : 1;
-  WorldSettings ode_settings = settings_;
-  ode_settings.step = settings_.step / substeps_;
-  world_ = std::make_unique<OdeWorld>(ode_settings);
+  world_ = std::make_unique<OdeWorld>(substepSettings(settings_, substeps_));
   terrain_ = std::make_unique<OctreeTerrain>(std::move(map), world_->space());
   terrain_->setMaxContacts(settings_.max_contacts_per_geom);
   if (model == ModelType::kChain) {
@@ -57,8 +58,13 @@ Simulation::~Simulation() {
 void Simulation::setBaseline(const Eigen::Isometry3d& base) {
   const auto& bodies = vehicle_model_->bodies();
   const auto& rest = vehicle_model_->restPoses();
+  const auto& flipper_of = vehicle_model_->flipperOfBody();
+  std::vector<Eigen::Isometry3d> motions;
+  for (int f = 0; f < vehicle_model_->flipperCount(); ++f)
+    motions.push_back(vehicle_model_->flipperMotion(f, vehicle_model_->flipperTarget(f)));
   for (size_t i = 0; i < bodies.size(); ++i) {
-    const Eigen::Isometry3d pose = base * rest[i];
+    const Eigen::Isometry3d pose =
+        flipper_of[i] < 0 ? base * rest[i] : base * motions[flipper_of[i]] * rest[i];
     const Eigen::Vector3d& t = pose.translation();
     dBodySetPosition(bodies[i], t.x(), t.y(), t.z());
     const Eigen::Quaterniond q(pose.rotation());
@@ -115,7 +121,8 @@ void Simulation::placeRobot(double x, double y, double ground_z, double yaw) {
 }
 
 size_t Simulation::snapshotSize() const {
-  return kHeader + kPerBody * vehicle_model_->bodies().size();
+  return kHeader + kPerBody * vehicle_model_->bodies().size() +
+         static_cast<size_t>(vehicle_model_->flipperCount());
 }
 
 std::vector<double> Simulation::snapshot() const {
@@ -142,6 +149,8 @@ void Simulation::snapshot(double* out) const {
     std::copy(w, w + 3, p + 10);
     p += kPerBody;
   }
+  for (int f = 0; f < vehicle_model_->flipperCount(); ++f)
+    *p++ = vehicle_model_->flipperTarget(f);
 }
 
 void Simulation::restore(const double* state) {
@@ -159,6 +168,38 @@ void Simulation::restore(const double* state) {
     dBodySetTorque(b, 0.0, 0.0, 0.0);
     p += kPerBody;
   }
+  for (int f = 0; f < vehicle_model_->flipperCount(); ++f)
+    vehicle_model_->setFlipperTarget(f, *p++);
+}
+
+int Simulation::flipperCount() const {
+  return vehicle_model_->flipperCount();
+}
+
+void Simulation::setFlipperTargets(double front, double rear) {
+  for (int f = 0; f < vehicle_model_->flipperCount(); ++f)
+    vehicle_model_->setFlipperTarget(f, f < 2 ? front : rear);
+}
+
+void Simulation::setFlipperTarget(int index, double angle) {
+  if (index < 0 || index >= vehicle_model_->flipperCount()) {
+    throw Error(Status::kInvalidInput, "no flipper " + std::to_string(index));
+  }
+  vehicle_model_->setFlipperTarget(index, angle);
+}
+
+std::vector<double> Simulation::flipperTargets() const {
+  std::vector<double> out;
+  for (int f = 0; f < vehicle_model_->flipperCount(); ++f)
+    out.push_back(vehicle_model_->flipperTarget(f));
+  return out;
+}
+
+std::vector<double> Simulation::flipperAngles() const {
+  std::vector<double> out;
+  for (int f = 0; f < vehicle_model_->flipperCount(); ++f)
+    out.push_back(vehicle_model_->flipperAngle(f));
+  return out;
 }
 
 void Simulation::setTrackSpeeds(double left, double right) {
@@ -301,6 +342,17 @@ Health Simulation::health(const HealthLimits& limits) const {
   }
   vehicle_model_->planarErrors(&h.max_planar_error, &h.max_planar_angle);
   h.max_hinge_error = vehicle_model_->maxHingeError();
+  const double torque_limit = vehicle_.flipper.max_torque;
+  for (int f = 0; f < vehicle_model_->flipperCount(); ++f) {
+    const FlipperParams& fp = vehicle_model_->flipperParams(f);
+    const double angle = vehicle_model_->flipperAngle(f);
+    const bool at_limit =
+        angle <= fp.lower + kFlipperLimitMargin || angle >= fp.upper - kFlipperLimitMargin;
+    h.flipper_at_limit = h.flipper_at_limit || at_limit;
+    // At a stop the stop carries the load; elsewhere a torque at the limit is the servo's.
+    if (!at_limit && std::abs(vehicle_model_->flipperTorque(f)) >= 0.98 * torque_limit)
+      h.flipper_saturated = true;
+  }
   return h;
 }
 

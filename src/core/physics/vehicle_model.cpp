@@ -1,10 +1,16 @@
 #include "tracked_planner/physics/vehicle_model.h"
 
 #include <algorithm>
+#include <cmath>
 
 #include "tracked_planner/common/status.h"
 
 namespace tracked_planner::physics {
+namespace {
+
+constexpr double kFlipperStopMargin = 0.005;  // rad
+
+}  // namespace
 
 std::string toString(ModelType model) {
   return model == ModelType::kChain ? "chain" : "surface";
@@ -34,6 +40,7 @@ dBodyID VehicleModel::addBody(const Eigen::Isometry3d& pose, const dMass& m) {
   dBodySetGyroscopicMode(body, 1);
   bodies_.push_back(body);
   rest_.push_back(pose);
+  flipper_of_body_.push_back(building_flipper_);
   return body;
 }
 
@@ -94,6 +101,85 @@ void VehicleModel::buildChassisAndFrames(double frame_mass, bool merge_frames) {
     dJointID fixed = dJointCreateFixed(world_.world(), nullptr);
     dJointAttach(fixed, frame_[side], chassis_);
     dJointSetFixed(fixed);
+  }
+}
+
+void VehicleModel::addFlipper(int index, double mass) {
+  const FlipperParams& f = params_.flippers[index / 2];
+  const double y = sideSign(index % 2) * f.y;
+  Flipper flipper;
+  flipper.params = &f;
+  flipper.target =
+      f.end == FlipperEnd::kFront ? params_.flipper.default_front : params_.flipper.default_rear;
+  flipper.rest.translation() =
+      Eigen::Vector3d(0.5 * (f.pivot_x + f.tip_x), y, 0.5 * (f.pivot_z + f.tip_z));
+  dMass m;
+  dMassSetBoxTotal(&m, mass, f.length(), f.width, 2.0 * f.base_radius);
+  building_flipper_ = index;
+  flipper.body = addBody(flipper.rest, m);
+  building_flipper_ = -1;
+  flipper.hinge = dJointCreateHinge(world_.world(), nullptr);
+  dJointAttach(flipper.hinge, flipper.body, chassis_);
+  dJointSetHingeAnchor(flipper.hinge, f.pivot_x, y, f.pivot_z);
+  // About -y a positive angle turns +x towards +z: the front tip rises; about +y the rear's.
+  dJointSetHingeAxis(flipper.hinge, 0.0, -f.direction(), 0.0);
+  dJointSetHingeParam(flipper.hinge, dParamLoStop, f.lower);
+  dJointSetHingeParam(flipper.hinge, dParamHiStop, f.upper);
+  dJointSetHingeParam(flipper.hinge, dParamFMax, params_.flipper.max_torque);
+  dJointSetHingeParam(flipper.hinge, dParamVel, 0.0);
+  flippers_.push_back(flipper);
+  // The feedback struct lives in the vector: attach it once the vector holds every flipper.
+  if (static_cast<int>(flippers_.size()) == params_.flipperCount()) {
+    for (Flipper& fl : flippers_)
+      dJointSetFeedback(fl.hinge, &fl.feedback);
+  }
+}
+
+Eigen::Isometry3d VehicleModel::flipperMotion(int index, double angle) const {
+  const FlipperParams& f = *flippers_[index].params;
+  const Eigen::Vector3d pivot(f.pivot_x, 0.0, f.pivot_z);
+  Eigen::Isometry3d motion = Eigen::Isometry3d::Identity();
+  motion.translate(pivot);
+  motion.rotate(Eigen::AngleAxisd(angle, Eigen::Vector3d(0.0, -f.direction(), 0.0)));
+  motion.translate(-pivot);
+  return motion;
+}
+
+void VehicleModel::setFlipperTarget(int index, double angle) {
+  if (!std::isfinite(angle)) return;
+  // The servo holds a target just inside the stops: driven into a stop it bounces off it.
+  const FlipperParams& f = *flippers_[index].params;
+  flippers_[index].target =
+      std::clamp(angle, f.lower + kFlipperStopMargin, f.upper - kFlipperStopMargin);
+}
+
+double VehicleModel::flipperAngle(int index) const {
+  return dJointGetHingeAngle(flippers_[index].hinge);
+}
+
+double VehicleModel::flipperRate(int index) const {
+  return dJointGetHingeAngleRate(flippers_[index].hinge);
+}
+
+double VehicleModel::flipperTorque(int index) const {
+  const Flipper& f = flippers_[index];
+  dVector3 axis, anchor;
+  dJointGetHingeAxis(f.hinge, axis);
+  dJointGetHingeAnchor(f.hinge, anchor);
+  // ODE reports the torque about the flipper's centre of mass; about the axle it is that minus
+  // the moment of the joint force applied at the axle.
+  const Eigen::Vector3d r = Eigen::Vector3d(anchor[0], anchor[1], anchor[2]) - bodyPosition(f.body);
+  const Eigen::Vector3d force(f.feedback.f1[0], f.feedback.f1[1], f.feedback.f1[2]);
+  const Eigen::Vector3d torque(f.feedback.t1[0], f.feedback.t1[1], f.feedback.t1[2]);
+  return (torque - r.cross(force)).dot(Eigen::Vector3d(axis[0], axis[1], axis[2]));
+}
+
+void VehicleModel::driveFlippers() {
+  const double gain = params_.flipper.servo_gain;
+  const double limit = params_.flipper.max_speed;
+  for (const Flipper& f : flippers_) {
+    const double error = f.target - dJointGetHingeAngle(f.hinge);
+    dJointSetHingeParam(f.hinge, dParamVel, std::clamp(gain * error, -limit, limit));
   }
 }
 

@@ -22,6 +22,54 @@ void requirePositive(double value, const char* name) {
   }
 }
 
+void validateFlippers(const VehicleParams& p) {
+  if (p.flippers.empty()) return;
+  if (p.flippers.size() != 2 || p.flippers[0].end != FlipperEnd::kFront ||
+      p.flippers[1].end != FlipperEnd::kRear) {
+    fail("flippers must be one front and one rear pair");
+  }
+  const FlipperDrive& d = p.flipper;
+  if (d.element_count < 4 || d.element_count > 1000) {
+    fail("flipper element_count must be in [4, 1000] (got " + std::to_string(d.element_count) +
+         ")");
+  }
+  requirePositive(d.element_mass, "flipper element_mass");
+  if (!std::isfinite(d.tension) || d.tension < 0.0) fail("flipper tension must be >= 0");
+  requirePositive(d.max_torque, "flipper max_torque");
+  requirePositive(d.max_speed, "flipper max_speed");
+  requirePositive(d.servo_gain, "flipper servo_gain");
+  const double half_plate = 0.5 * p.track.element_thickness;
+  for (const FlipperParams& f : p.flippers) {
+    const std::string name = f.end == FlipperEnd::kFront ? "front flipper " : "rear flipper ";
+    for (double v : {f.pivot_x, f.pivot_z, f.tip_x, f.tip_z}) {
+      if (!std::isfinite(v)) fail(name + "position must be finite");
+    }
+    requirePositive(f.base_radius, (name + "base radius").c_str());
+    requirePositive(f.tip_radius, (name + "tip radius").c_str());
+    requirePositive(f.width, (name + "width").c_str());
+    requirePositive(f.mass, (name + "mass").c_str());
+    if ((f.tip_x - f.pivot_x) * f.direction() <= 0.0)
+      fail(name + "must point away from the body (tip beyond its axle)");
+    if (f.length() <= f.base_radius + f.tip_radius + p.track.element_thickness)
+      fail(name + "wheels overlap");
+    if (!(f.lower < f.upper) || f.lower < -M_PI || f.upper > M_PI) {
+      fail(name + "limits must satisfy -pi <= lower < upper <= pi");
+    }
+    const double defaults = f.end == FlipperEnd::kFront ? d.default_front : d.default_rear;
+    if (!(defaults >= f.lower && defaults <= f.upper))
+      fail(name + "default target lies outside its limits");
+    if (f.y - 0.5 * f.width < p.track_y + 0.5 * p.track.width - 1e-9)
+      fail(name + "overlaps its main track (y - width/2 < track_y + track width/2)");
+    const TrackPath path({Eigen::Vector2d(f.pivot_x, f.pivot_z), Eigen::Vector2d(f.tip_x, f.tip_z)},
+                         {f.base_radius + half_plate, f.tip_radius + half_plate});
+    const double pitch = path.length() / d.element_count;
+    if (pitch > 1.2 * (f.tip_radius + half_plate))
+      fail(name + "has too few elements: the chain pitch is too long to wrap its tip wheel");
+    if (p.track.grouser_thickness > 0.95 * pitch)
+      fail(name + "chain pitch is shorter than the grouser thickness");
+  }
+}
+
 }  // namespace
 
 std::string toString(WheelRole role) {
@@ -34,6 +82,15 @@ std::string toString(WheelRole role) {
       return "road_wheel";
   }
   return "road_wheel";
+}
+
+double FlipperParams::length() const {
+  return std::hypot(tip_x - pivot_x, tip_z - pivot_z);
+}
+
+const char* flipperName(int index) {
+  static const char* const kNames[] = {"front_left", "front_right", "rear_left", "rear_right"};
+  return index >= 0 && index < 4 ? kNames[index] : "flipper";
 }
 
 double VehicleParams::pitchRadius() const {
@@ -134,6 +191,7 @@ void validate(const VehicleParams& p) {
   if (pitch > 1.2 * p.pitchRadius())
     fail("too few elements: the chain pitch is too long to wrap the wheels");
   if (t.grouser_thickness > length) fail("grouser_thickness exceeds the element length");
+  validateFlippers(p);
 }
 
 }  // namespace tracked_planner::physics

@@ -46,4 +46,30 @@ void validate(const WorldSettings& s) {
   checkMaterial(s.default_material, "default");
 }
 
+namespace {
+
+// (erp, cfm) at step h for the spring and damper that (erp, cfm) mean at step h0.
+void rescale(double h0, double h, double* erp, double* cfm) {
+  const double k = *erp / (h0 * *cfm);
+  const double c = (1.0 - *erp) / *cfm;
+  *cfm = 1.0 / (h * k + c);
+  *erp = h * k * *cfm;
+}
+
+}  // namespace
+
+WorldSettings substepSettings(const WorldSettings& settings, int substeps) {
+  WorldSettings out = settings;
+  if (substeps <= 1) return out;
+  const double h0 = settings.step;
+  const double h = h0 / substeps;
+  out.step = h;
+  rescale(h0, h, &out.erp, &out.cfm);
+  for (ContactMaterial* m : {&out.track_terrain, &out.wheel_track, &out.sprocket_link,
+                             &out.chassis_terrain, &out.default_material}) {
+    rescale(h0, h, &m->soft_erp, &m->soft_cfm);
+  }
+  return out;
+}
+
 }  // namespace tracked_planner::physics

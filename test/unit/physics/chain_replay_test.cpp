@@ -21,8 +21,9 @@ struct Control {
   double left, right, seconds;
 };
 
+// The flipper-less robot: these replays were measured on it.
 RobotConfig robot() {
-  return loadRobotConfig(std::string(TP_SOURCE_DIR) + "/config/robot.yaml");
+  return loadRobotConfig(std::string(TP_SOURCE_DIR) + "/config/robot_flipperless.yaml");
 }
 
 // Mass-weighted position and velocity of all bodies (the robot's centre of mass).

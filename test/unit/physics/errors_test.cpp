@@ -1,6 +1,8 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <fstream>
+#include <iterator>
 
 #include "physics_test_utils.h"
 #include "tracked_planner/common/status.h"
@@ -67,8 +69,10 @@ TEST(Errors, NullMapAndUnknownModel) {
   EXPECT_EQ(modelTypeFromString("surface"), ModelType::kSurface);
 }
 
-TEST(RobotConfig, ShippedFilesLoadAndMatchTheDefaults) {
-  const RobotConfig cfg = loadRobotConfig(std::string(TP_SOURCE_DIR) + "/config/robot.yaml");
+TEST(RobotConfig, ShippedFlipperlessRobotMatchesTheDefaults) {
+  const RobotConfig cfg =
+      loadRobotConfig(std::string(TP_SOURCE_DIR) + "/config/robot_flipperless.yaml");
+  EXPECT_TRUE(cfg.vehicle.flippers.empty());
   const VehicleParams d;
   EXPECT_DOUBLE_EQ(cfg.vehicle.chassis_length, d.chassis_length);
   EXPECT_DOUBLE_EQ(cfg.vehicle.chassis_z, d.chassis_z);
@@ -92,6 +96,73 @@ TEST(RobotConfig, ShippedFilesLoadAndMatchTheDefaults) {
   const double width = 2.0 * d.track_y + d.track.width;
   EXPECT_GT(width, 0.4);
   EXPECT_LT(width, 0.6);
+}
+
+// The default robot: an Absolem-class UGV (main axles 0.5 m apart, wheels 0.089 m, tracks
+// 0.097 m wide, four flippers about 0.33 m long, about 35 kg).
+TEST(RobotConfig, ShippedDefaultRobotHasFourFlippers) {
+  const RobotConfig cfg = loadRobotConfig(std::string(TP_SOURCE_DIR) + "/config/robot.yaml");
+  const VehicleParams& v = cfg.vehicle;
+  ASSERT_EQ(v.flipperCount(), 4);
+  EXPECT_EQ(v.flippers[0].end, FlipperEnd::kFront);
+  EXPECT_EQ(v.flippers[1].end, FlipperEnd::kRear);
+  double x0 = 1e9, x1 = -1e9;
+  for (const WheelParams& w : v.wheels) {
+    x0 = std::min(x0, w.x);
+    x1 = std::max(x1, w.x);
+    EXPECT_DOUBLE_EQ(w.radius, 0.089);
+  }
+  EXPECT_NEAR(x1 - x0, 0.5, 1e-9);
+  EXPECT_DOUBLE_EQ(v.track.width, 0.097);
+  for (const FlipperParams& f : v.flippers) {
+    EXPECT_NEAR(f.pivot_x, f.end == FlipperEnd::kFront ? x1 : x0, 1e-9);  // on the main axle
+    EXPECT_NEAR(f.length() + f.tip_radius, 0.33, 0.005);
+    EXPECT_GT(f.base_radius, f.tip_radius);  // tapering
+    // At angle 0 the flipper's bottom run is in line with the main track's.
+    EXPECT_NEAR(f.tip_z - f.tip_radius, f.pivot_z - f.base_radius, 1e-6);
+    EXPECT_LT(f.lower, 0.0);
+    EXPECT_GT(f.upper, 1.0);
+  }
+  double mass = v.chassis_mass;
+  for (const WheelParams& w : v.wheels)
+    mass += 2.0 * w.mass;
+  mass += 2.0 * (v.track.track_body_mass + v.track.element_count * v.track.element_mass);
+  for (const FlipperParams& f : v.flippers)
+    mass += 2.0 * (f.mass + v.flipper.element_count * v.flipper.element_mass);
+  EXPECT_GT(mass, 30.0);
+  EXPECT_LT(mass, 40.0);
+  EXPECT_DOUBLE_EQ(v.flipper.max_torque, 30.0);
+  EXPECT_DOUBLE_EQ(v.flipper.max_speed, 0.8);
+}
+
+TEST(RobotConfig, BadFlipperUrdfAndYamlAreRejected) {
+  const std::string dir = ::testing::TempDir();
+  std::ifstream in(std::string(TP_SOURCE_DIR) + "/urdf/tracked_robot.urdf");
+  const std::string urdf((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  auto loadWith = [&](const std::string& text, const std::string& yaml_extra) {
+    std::ofstream(dir + "/flipper_robot.urdf") << text;
+    std::ofstream(dir + "/flipper_robot.yaml") << "urdf: flipper_robot.urdf\nworld: {step: 0.01}\n"
+                                               << yaml_extra;
+    return loadRobotConfig(dir + "/flipper_robot.yaml");
+  };
+  EXPECT_EQ(loadWith(urdf, "").vehicle.flipperCount(), 4);
+  auto replaced = [&](const std::string& from, const std::string& to) {
+    std::string text = urdf;
+    const size_t at = text.find(from);
+    EXPECT_NE(at, std::string::npos) << from;
+    return text.replace(at, from.size(), to);
+  };
+  // A front flipper turning the wrong way, a missing flipper, a servo without torque, a
+  // default posture outside the limits, an unknown key.
+  expectStatus(Status::kInvalidInput,
+               [&] { loadWith(replaced("<axis xyz=\"0 -1 0\"/>", "<axis xyz=\"0 1 0\"/>"), ""); });
+  std::string no_front = urdf;
+  const size_t a = no_front.find("<joint name=\"front_left_flipper_joint\"");
+  no_front.erase(a, no_front.find("</joint>", a) + 8 - a);
+  expectStatus(Status::kInvalidInput, [&] { loadWith(no_front, ""); });
+  expectStatus(Status::kInvalidInput, [&] { loadWith(urdf, "flippers:\n  max_torque: 0\n"); });
+  expectStatus(Status::kInvalidInput, [&] { loadWith(urdf, "flippers:\n  default_front: 2.5\n"); });
+  expectStatus(Status::kInvalidInput, [&] { loadWith(urdf, "flippers:\n  max_torq: 3\n"); });
 }
 
 TEST(RobotConfig, BadYamlIsRejectedWithTheKey) {

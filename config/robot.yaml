@@ -1,0 +1,52 @@
+# The default robot: a rescue UGV of the Absolem class with four flippers (mirrors
+# physics::TrackParams / FlipperDrive / WorldSettings). Chassis, wheel and flipper geometry come
+# from the URDF named here (path relative to this file).
+urdf: ../urdf/tracked_robot.urdf
+
+track:
+  element_count: 40          # chain elements per main track
+  element_length: 0.0        # plate length along the track (m); 0 = 95 % of the chain pitch
+  element_thickness: 0.015   # plate thickness (m)
+  grouser_height: 0.02       # grouser height above the plate (m)
+  grouser_thickness: 0.008   # grouser length along the track (m)
+  width: 0.097               # track width (m)
+  element_mass: 0.08         # one element with its grouser (kg)
+  track_body_mass: 1.0       # side frame carrying the wheels (kg)
+  max_speed: 1.0             # motor speed limit (m/s)
+  max_torque: 60.0           # sprocket motor torque limit (N m)
+  max_acceleration: 2.0      # drive controller ramp of the track speed (m/s^2); 0 = none
+  max_backbend: 0.15         # largest backward bend between two links (rad)
+  tension: 600.0             # chain pretension from the idler's tensioner spring (N)
+  tensioner_stiffness: 5.0e4 # tensioner spring (N/m)
+  tensioner_damping: 500.0   # tensioner damping (N s/m)
+
+flippers:
+  element_count: 24          # chain elements per flipper track
+  element_mass: 0.04         # one element with its grouser (kg)
+  tension: 200.0             # flipper chain pretension from the tip wheel's tensioner (N)
+  max_torque: 30.0           # servo torque limit (N m)
+  max_speed: 0.8             # servo speed limit (rad/s)
+  servo_gain: 8.0            # servo speed command per radian of error (1/s)
+  default_front: 0.6         # front pair's target until commanded (rad, + raises the tip)
+  default_rear: 0.3          # rear pair's target until commanded (rad)
+
+world:
+  step: 0.01                 # fixed step (s)
+  iterations: 40             # QuickStep iterations (chain model)
+  chain_substeps: 2          # ODE steps per step for the chain (1 tears the light chain in pivot turns)
+  surface_iterations: 20     # QuickStep iterations (surface model)
+  erp: 0.2                   # joint error reduction (also the planar joint's correction)
+  cfm: 1.0e-6                # constraint force mixing
+  gravity: -9.81
+  surface_layer: 0.002       # tolerated penetration (m)
+  max_correcting_vel: 2.0    # cap on penetration correction (m/s)
+  max_contacts_per_geom: 4   # contacts kept per robot geom against the terrain
+  settle_time: 1.0           # settling after placing the robot (s)
+  deterministic: true        # seed every step: bitwise reproducible on any thread
+  belt_slip: 5.0e-3          # surface model: longitudinal belt slip (m/s per N), matched to the chain
+  materials:                 # mu along the track (fdir1), mu2 across
+    track_terrain: {mu: 0.8, mu2: 0.6, soft_erp: 0.8, soft_cfm: 1.0e-5}
+    wheel_track: {mu: 1.2, mu2: 1.2, soft_erp: 0.8, soft_cfm: 1.0e-6}
+    sprocket_link: {mu: 3.0, mu2: 3.0, soft_erp: 0.8, soft_cfm: 1.0e-6}  # stands in for the teeth
+    chassis_terrain: {mu: 0.5, mu2: 0.5, soft_erp: 0.2, soft_cfm: 1.0e-5}
+    default: {mu: 0.6, mu2: 0.6, soft_erp: 0.2, soft_cfm: 1.0e-5}
