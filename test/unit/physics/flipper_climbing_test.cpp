@@ -161,8 +161,8 @@ TEST(FlipperClimbing, SurfaceNotAFortyFiveDegreeRamp) {
 // The chain model with flippers does not climb yet: its light (0.04-0.08 kg) links on 40 PGS
 // iterations leave the chains slack (tensioner force a few tens of N against a 600 N
 // pretension) and they come apart at the first riser (hinge gaps past 6 cm, then exploding;
-// docs/findings.md). Disabled until the chain holds together; run with
-// --gtest_also_run_disabled_tests.
+// docs/findings.md), so the negative cases would pass only because it blows up. Disabled until
+// the chain holds together; run with --gtest_also_run_disabled_tests.
 TEST(FlipperClimbing, DISABLED_ChainStairsUp) {
   stairsUp(ModelType::kChain);
 }
@@ -172,19 +172,19 @@ TEST(FlipperClimbing, DISABLED_ChainStairsDown) {
 TEST(FlipperClimbing, DISABLED_ChainStepOfAQuarterMetre) {
   stepOfQuarterMetre(ModelType::kChain);
 }
-TEST(FlipperClimbing, ChainNotAHalfMetreStep) {
+TEST(FlipperClimbing, DISABLED_ChainNotAHalfMetreStep) {
   notAHalfMetreStep(ModelType::kChain);
 }
 TEST(FlipperClimbing, DISABLED_ChainGapOfThirtyCentimetres) {
   gap(ModelType::kChain, 0.3, true);
 }
-TEST(FlipperClimbing, ChainNotAGapWiderThanTheRobot) {
+TEST(FlipperClimbing, DISABLED_ChainNotAGapWiderThanTheRobot) {
   gap(ModelType::kChain, 1.4, false);
 }
 TEST(FlipperClimbing, DISABLED_ChainThirtyDegreeRamp) {
   ramp(ModelType::kChain, 30.0, true);
 }
-TEST(FlipperClimbing, ChainNotAFortyFiveDegreeRamp) {
+TEST(FlipperClimbing, DISABLED_ChainNotAFortyFiveDegreeRamp) {
   ramp(ModelType::kChain, 45.0, false);
 }
 
