@@ -37,7 +37,6 @@ struct Control {
 };
 
 std::vector<Control> parseControls(const std::string& text) {
-  const std::string expected = "expected \"vl,vr,seconds;...\" or \"vl,vr,front,rear,seconds;...\"";
   std::vector<Control> out;
   std::stringstream ss(text);
   std::string item;
@@ -52,13 +51,38 @@ std::vector<Control> parseControls(const std::string& text) {
       throw Error(Status::kInvalidInput, "--controls: negative duration in '" + item + "'");
     out.push_back(c);
   }
-  if (out.empty()) throw Error(Status::kInvalidInput, "--controls: " + expected);
+  if (out.empty()) {
+    throw Error(Status::kInvalidInput,
+                "--controls: expected \"vl,vr,seconds;...\" or \"vl,vr,front,rear,seconds;...\"");
+  }
   return out;
 }
 
 // The servo's time to a new target: the angle at full speed plus a settling margin.
 double servoTime(double from, double to, double max_speed) {
   return std::abs(to - from) / max_speed + 0.5;
+}
+
+// Flipper targets must exist on the robot and lie in its joint limits: a clamped target would be
+// reported as reached while the user asked for something else.
+void checkFlipperTargets(const std::vector<Control>& controls, const physics::VehicleParams& v) {
+  for (const Control& c : controls) {
+    if (!std::isfinite(c.front)) continue;
+    if (v.flippers.empty()) {
+      throw Error(Status::kInvalidInput,
+                  "--controls: flipper targets given for a robot without flippers");
+    }
+    for (int end = 0; end < 2; ++end) {
+      const physics::FlipperParams& f = v.flippers[end];
+      const double target = end == 0 ? c.front : c.rear;
+      if (target < f.lower || target > f.upper) {
+        throw Error(Status::kInvalidInput, "--controls: flipper target " + std::to_string(target) +
+                                               " rad is outside the joint limits [" +
+                                               std::to_string(f.lower) + ", " +
+                                               std::to_string(f.upper) + "]");
+      }
+    }
+  }
 }
 
 void runSimulate(const SimulateArgs& args) {
@@ -79,28 +103,7 @@ void runSimulate(const SimulateArgs& args) {
   Eigen::Vector2d achieved_sum = Eigen::Vector2d::Zero();
   bool chassis_contact = false, flipper_limit = false, flipper_saturated = false;
   const int flippers = sim.flipperCount();
-  if (flippers > 0 && std::any_of(controls.begin(), controls.end(),
-                                  [](const Control& c) { return std::isfinite(c.front); })) {
-    // Flipper commands must stay in the joint limits: a clamped target would be reported as
-    // reached while the user asked for something else.
-    for (const Control& c : controls) {
-      for (int end = 0; end < 2 && std::isfinite(c.front); ++end) {
-        const physics::FlipperParams& f = robot.vehicle.flippers[end];
-        const double target = end == 0 ? c.front : c.rear;
-        if (target < f.lower || target > f.upper) {
-          throw Error(Status::kInvalidInput,
-                      "--controls: flipper target " + std::to_string(target) +
-                          " rad is outside the joint limits [" + std::to_string(f.lower) + ", " +
-                          std::to_string(f.upper) + "]");
-        }
-      }
-    }
-  } else if (flippers == 0 && std::any_of(controls.begin(), controls.end(), [](const Control& c) {
-               return std::isfinite(c.front);
-             })) {
-    throw Error(Status::kInvalidInput,
-                "--controls: flipper targets given for a robot without flippers");
-  }
+  checkFlipperTargets(controls, robot.vehicle);
   double max_flipper_error = 0.0;
   long steps = 0;
   Eigen::Vector3d last = p0;
