@@ -27,6 +27,11 @@ class ChainTrackModel : public VehicleModel {
   void planarErrors(double* offset, double* angle) const override;
   double maxHingeError() const override;
   bool isWheel(dBodyID body) const override;
+  void finishStep() override;
+  size_t solverStateSize() const override { return warm_.size() * kWarmDoubles; }
+  void saveSolverState(double* out) const override;
+  void restoreSolverState(const double* in) override;
+  void clearSolverState() override;
 
   /// @brief Sprocket radius that converts the main track speed to sprocket rate (m).
   double driveRadius() const { return pairs_.front().loop[0].drive_radius; }
@@ -39,6 +44,11 @@ class ChainTrackModel : public VehicleModel {
   /// @brief Force in the tensioner spring of loop `loop` (0 left main, 1 right main, then the
   /// flippers in index order) after the last step (N, positive when it pushes the idler out).
   double tensionerForce(int loop) const;
+  /// @brief Compression of loop `loop`'s tensioner spring (m): the idler's distance inside the
+  /// spring's rest point along its travel (tension / stiffness at the built idler position).
+  double tensionerExtension(int loop) const;
+  /// @brief Sum of the hinge anchor separations of one loop (m).
+  double loopHingeGapSum(int loop) const;
   /// @brief Largest hinge anchor separation of one loop (m; loops numbered as above).
   double loopHingeError(int loop) const;
   /// @brief Number of chain loops (2 main tracks plus one per flipper).
@@ -89,6 +99,25 @@ class ChainTrackModel : public VehicleModel {
   struct LoopPair {
     Loop loop[2];
   };
+  /// A bilateral joint whose solve starts from the previous step's force (warm start): its
+  /// accumulated force on body 1 at body 1's anchor and its constraint torque on body 1 normal
+  /// to the hinge axis (the axis carries the motor and the backbend stop, one-sided rows the
+  /// solve could not undo); body 2 gets the opposite at its anchor.
+  struct WarmJoint {
+    dJointID joint = nullptr;
+    dBodyID body1 = nullptr, body2 = nullptr;
+    dJointFeedback feedback{};
+    double force[3] = {0.0, 0.0, 0.0};
+    double torque[3] = {0.0, 0.0, 0.0};
+    double arm[3] = {0.0, 0.0, 0.0};   ///< body 1's anchor from its origin at prepareStep()
+    double axis[3] = {0.0, 0.0, 0.0};  ///< hinge axis at prepareStep()
+    /// Link hinges keep only the force in the track plane: the planar joints hold the links'
+    /// tilt and lateral place as well, and a warm start on such shared (redundant) rows drifts.
+    bool in_plane = false;
+  };
+  static constexpr size_t kWarmDoubles = 6;
+  /// @brief Applies the accumulated forces of every warm-started joint to its bodies.
+  void applyWarmStart();
   /// @brief Builds a left/right pair of loops; bodies side by side, joints interleaved.
   void buildPair(const LoopSpec spec[2]);
   /// @brief Bodies (wheels, elements) of one loop; returns its hinge points.
@@ -96,6 +125,7 @@ class ChainTrackModel : public VehicleModel {
 
   std::vector<LoopPair> pairs_;  ///< main tracks, then front and rear flippers
   std::vector<std::unique_ptr<PlanarJoint>> planar_;
+  std::vector<WarmJoint> warm_;  ///< never reallocates: ODE points into the feedback
 };
 
 }  // namespace tracked_planner::physics

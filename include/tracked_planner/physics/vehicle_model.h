@@ -67,6 +67,16 @@ class VehicleModel {
 
   /// @brief Collides, creates this step's contacts and constraint rows, sets motors.
   virtual void prepareStep() = 0;
+  /// @brief Called after each ODE step (substep) that prepareStep() prepared.
+  virtual void finishStep() {}
+  /// @brief Doubles of solver state (warm-start forces) that snapshots carry after the bodies.
+  virtual size_t solverStateSize() const { return 0; }
+  /// @brief Writes solverStateSize() doubles.
+  virtual void saveSolverState(double*) const {}
+  /// @brief Reads what saveSolverState() wrote.
+  virtual void restoreSolverState(const double*) {}
+  /// @brief Forgets the solver state (the bodies were moved by hand).
+  virtual void clearSolverState() {}
   /// @brief Track surface speed actually achieved (m/s) for side 0 (left) / 1 (right).
   virtual double achievedTrackSpeed(int side) const = 0;
   /// @brief Largest planar-joint offset (m) and tilt (rad); 0 for models without elements.

@@ -24,6 +24,10 @@ struct WorldSettings {
   /// radius and the surface model's belt_slip were calibrated on the slack chain at 1 (see
   /// docs/findings.md, "Chain replays of surface plans, and chain substeps").
   int chain_substeps = 1;
+  /// Chain model: each step starts the solver from the previous step's hinge forces (applied
+  /// as body forces, the solve adds the correction). QuickStep starts every row at zero, and
+  /// 40 sweeps do not carry the tension round a light 40-link loop: it then runs slack.
+  bool chain_warm_start = false;
   double erp = 0.2;                 ///< Global error reduction (joints, planar joint correction).
   double cfm = 1e-6;                ///< Global constraint force mixing.
   double gravity = -9.81;           ///< Gravity along world z (m/s^2).

@@ -73,6 +73,96 @@ ChainTrackModel::ChainTrackModel(OdeWorld& world, OctreeTerrain& terrain,
       if (loop.tensioner) dJointSetFeedback(loop.tensioner, &loop.tensioner_feedback);
     }
   }
+  if (world_.settings().chain_warm_start) {
+    // Link hinges and the wheel axles (not the tensioner: its spring row is soft, and a warm
+    // start would stiffen it).
+    std::vector<std::pair<dJointID, bool>> joints;
+    for (const LoopPair& pair : pairs_) {
+      for (const Loop& loop : pair.loop) {
+        for (dJointID h : loop.hinges)
+          joints.emplace_back(h, true);
+        for (const Wheel& w : loop.wheels) {
+          if (w.role != WheelRole::kIdler) joints.emplace_back(w.hinge, false);
+        }
+      }
+    }
+    warm_.resize(joints.size());
+    for (size_t i = 0; i < joints.size(); ++i) {
+      WarmJoint& w = warm_[i];
+      w.joint = joints[i].first;
+      w.in_plane = joints[i].second;
+      w.body1 = dJointGetBody(w.joint, 0);
+      w.body2 = dJointGetBody(w.joint, 1);
+      dJointSetFeedback(w.joint, &w.feedback);
+    }
+  }
+}
+
+void ChainTrackModel::applyWarmStart() {
+  for (WarmJoint& w : warm_) {
+    dVector3 a1, a2, axis;
+    dJointGetHingeAnchor(w.joint, a1);
+    dJointGetHingeAnchor2(w.joint, a2);
+    dJointGetHingeAxis(w.joint, axis);
+    const dReal* p1 = dBodyGetPosition(w.body1);
+    double along = 0.0;
+    for (int i = 0; i < 3; ++i) {
+      w.arm[i] = a1[i] - p1[i];
+      w.axis[i] = axis[i];
+      along += w.torque[i] * axis[i];
+    }
+    dReal t[3];
+    for (int i = 0; i < 3; ++i)
+      t[i] = w.torque[i] - along * axis[i];
+    dBodyAddForceAtPos(w.body1, w.force[0], w.force[1], w.force[2], a1[0], a1[1], a1[2]);
+    dBodyAddForceAtPos(w.body2, -w.force[0], -w.force[1], -w.force[2], a2[0], a2[1], a2[2]);
+    dBodyAddTorque(w.body1, t[0], t[1], t[2]);
+    dBodyAddTorque(w.body2, -t[0], -t[1], -t[2]);
+  }
+}
+
+void ChainTrackModel::finishStep() {
+  for (WarmJoint& w : warm_) {
+    const dJointFeedback& f = w.feedback;
+    // The solve's torque on body 1 less the moment of its force about body 1's origin.
+    const double* r = w.arm;
+    double t[3] = {f.t1[0] - (r[1] * f.f1[2] - r[2] * f.f1[1]),
+                   f.t1[1] - (r[2] * f.f1[0] - r[0] * f.f1[2]),
+                   f.t1[2] - (r[0] * f.f1[1] - r[1] * f.f1[0])};
+    const double along = t[0] * w.axis[0] + t[1] * w.axis[1] + t[2] * w.axis[2];
+    if (w.in_plane) {
+      const double normal = f.f1[0] * w.axis[0] + f.f1[1] * w.axis[1] + f.f1[2] * w.axis[2];
+      for (int i = 0; i < 3; ++i)
+        w.force[i] += f.f1[i] - normal * w.axis[i];
+      continue;
+    }
+    for (int i = 0; i < 3; ++i) {
+      w.force[i] += f.f1[i];
+      w.torque[i] += t[i] - along * w.axis[i];
+    }
+  }
+}
+
+void ChainTrackModel::saveSolverState(double* out) const {
+  for (const WarmJoint& w : warm_) {
+    out = std::copy(w.force, w.force + 3, out);
+    out = std::copy(w.torque, w.torque + 3, out);
+  }
+}
+
+void ChainTrackModel::restoreSolverState(const double* in) {
+  for (WarmJoint& w : warm_) {
+    std::copy(in, in + 3, w.force);
+    std::copy(in + 3, in + 6, w.torque);
+    in += kWarmDoubles;
+  }
+}
+
+void ChainTrackModel::clearSolverState() {
+  for (WarmJoint& w : warm_) {
+    std::fill(w.force, w.force + 3, 0.0);
+    std::fill(w.torque, w.torque + 3, 0.0);
+  }
 }
 
 std::vector<Eigen::Vector2d> ChainTrackModel::buildLoopBodies(const LoopSpec& spec, Loop* loop) {
@@ -230,6 +320,7 @@ void ChainTrackModel::prepareStep() {
   const double fps = 1.0 / ws.step;
   rampSetpoints();
   driveFlippers();
+  applyWarmStart();
   // Forward track speed turns each sprocket about +y (the bottom run moves backwards); the
   // flippers' belts run with their side's main track.
   for (const LoopPair& pair : pairs_) {
@@ -310,6 +401,29 @@ void ChainTrackModel::planarErrors(double* offset, double* angle) const {
     *offset = std::max(*offset, std::abs(joint->offset()));
     *angle = std::max(*angle, std::abs(joint->angularError()));
   }
+}
+
+double ChainTrackModel::tensionerExtension(int index) const {
+  const Loop& loop = pairs_[index / 2].loop[index % 2];
+  if (!loop.tensioner) return 0.0;
+  dVector3 a1, a2, axis;
+  dJointGetHinge2Anchor(loop.tensioner, a1);
+  dJointGetHinge2Anchor2(loop.tensioner, a2);
+  dJointGetHinge2Axis1(loop.tensioner, axis);
+  // Anchor 1 (carrier) is the spring's rest point; the idler is built preload inside it.
+  return (a1[0] - a2[0]) * axis[0] + (a1[1] - a2[1]) * axis[1] + (a1[2] - a2[2]) * axis[2];
+}
+
+double ChainTrackModel::loopHingeGapSum(int index) const {
+  double sum = 0.0;
+  for (dJointID h : pairs_[index / 2].loop[index % 2].hinges) {
+    dVector3 a1, a2;
+    dJointGetHingeAnchor(h, a1);
+    dJointGetHingeAnchor2(h, a2);
+    sum += std::sqrt((a1[0] - a2[0]) * (a1[0] - a2[0]) + (a1[1] - a2[1]) * (a1[1] - a2[1]) +
+                     (a1[2] - a2[2]) * (a1[2] - a2[2]));
+  }
+  return sum;
 }
 
 double ChainTrackModel::loopHingeError(int index) const {

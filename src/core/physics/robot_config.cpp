@@ -53,6 +53,7 @@ const YamlFields<WorldSettings>& worldFields() {
     f.add("iterations", &W::iterations);
     f.add("surface_iterations", &W::surface_iterations);
     f.add("chain_substeps", &W::chain_substeps);
+    f.add("chain_warm_start", &W::chain_warm_start);
     f.add("erp", &W::erp);
     f.add("cfm", &W::cfm);
     f.add("gravity", &W::gravity);

@@ -75,6 +75,7 @@ void Simulation::setBaseline(const Eigen::Isometry3d& base) {
     dBodySetForce(bodies[i], 0.0, 0.0, 0.0);
     dBodySetTorque(bodies[i], 0.0, 0.0, 0.0);
   }
+  vehicle_model_->clearSolverState();
 }
 
 void Simulation::placeRobot(double x, double y, double ground_z, double yaw) {
@@ -122,7 +123,7 @@ void Simulation::placeRobot(double x, double y, double ground_z, double yaw) {
 
 size_t Simulation::snapshotSize() const {
   return kHeader + kPerBody * vehicle_model_->bodies().size() +
-         static_cast<size_t>(vehicle_model_->flipperCount());
+         static_cast<size_t>(vehicle_model_->flipperCount()) + vehicle_model_->solverStateSize();
 }
 
 std::vector<double> Simulation::snapshot() const {
@@ -151,6 +152,7 @@ void Simulation::snapshot(double* out) const {
   }
   for (int f = 0; f < vehicle_model_->flipperCount(); ++f)
     *p++ = vehicle_model_->flipperTarget(f);
+  vehicle_model_->saveSolverState(p);
 }
 
 void Simulation::restore(const double* state) {
@@ -170,6 +172,7 @@ void Simulation::restore(const double* state) {
   }
   for (int f = 0; f < vehicle_model_->flipperCount(); ++f)
     vehicle_model_->setFlipperTarget(f, *p++);
+  vehicle_model_->restoreSolverState(p);
 }
 
 int Simulation::flipperCount() const {
@@ -270,6 +273,7 @@ void Simulation::step() {
     chassis = chassis || vehicle_model_->chassisContact();
     wheel = wheel || vehicle_model_->wheelContact();
     world_->step(index * static_cast<unsigned long>(substeps_) + static_cast<unsigned long>(k));
+    vehicle_model_->finishStep();
     for (dBodyID body : vehicle_model_->bodies())
       canonicaliseOrientation(body);
   }

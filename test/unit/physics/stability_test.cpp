@@ -2,6 +2,7 @@
 
 #include <random>
 
+#include "flipper_robot.h"
 #include "physics_test_utils.h"
 
 namespace tracked_planner::physics {
@@ -60,6 +61,64 @@ TEST(Stability, DISABLED_TenMinutesOfRandomControlsOnRubble) {
   std::printf(
       "rubble 600 s: worst planar %.2e m, hinge %.2e m, body speed %.2f m/s, links inside %d\n",
       worst_planar, worst_hinge, worst_speed, worst_links_inside);
+}
+
+// Seeded random track speeds (to +/- max) and flipper targets on rubble for the default robot
+// with flippers, checked against issue 16's chain-integrity bounds every step; returns the
+// worst hinge gap.
+double randomFlipperDrive(double seconds, unsigned seed) {
+  const RobotConfig& robot = test::flipperRobot();
+  std::mt19937 rng(seed);
+  const double vmax = robot.vehicle.track.max_speed;
+  std::uniform_real_distribution<double> speed(-vmax, vmax);
+  std::uniform_real_distribution<double> duration(0.5, 3.0);
+  std::uniform_real_distribution<double> front(-0.6, 1.2), rear(-0.6, 1.2);
+  Simulation sim(test::world("rubble"), robot.vehicle, ModelType::kChain, robot.world);
+  sim.placeRobot(0.5, 0.0, 0.0, 0.0);
+  double worst_planar = 0.0, worst_hinge = 0.0;
+  double t = 0.0;
+  while (t < seconds) {
+    sim.setTrackSpeeds(speed(rng), speed(rng));
+    sim.setFlipperTargets(front(rng), rear(rng));
+    const int steps = static_cast<int>(duration(rng) / sim.stepTime());
+    for (int i = 0; i < steps && t < seconds; ++i) {
+      sim.step();
+      t += sim.stepTime();
+      const Health h = sim.health();
+      worst_planar = std::max(worst_planar, h.max_planar_error);
+      worst_hinge = std::max(worst_hinge, h.max_hinge_error);
+      EXPECT_FALSE(h.non_finite) << "seed " << seed << " t " << t;
+      EXPECT_LE(h.max_hinge_error, 0.005) << "seed " << seed << " t " << t;
+      EXPECT_LE(h.max_planar_error, 0.003) << "seed " << seed << " t " << t;
+      EXPECT_FALSE(sim.robotInsideTerrain()) << "seed " << seed << " t " << t;
+      if (h.non_finite || h.max_hinge_error > 0.005 || h.max_planar_error > 0.003) {
+        std::printf("seed %u: first violation at t %.2f s: hinge %.2e m, planar %.2e m\n", seed, t,
+                    h.max_hinge_error, h.max_planar_error);
+        return worst_hinge;
+      }
+      const Eigen::Vector3d q = sim.chassisPose().translation();
+      if (q.x() < 1.0 || q.x() > 5.5 || std::abs(q.y()) > 2.5) break;
+    }
+    const Eigen::Vector3d p = sim.chassisPose().translation();
+    if (p.x() < 1.0 || p.x() > 5.5 || std::abs(p.y()) > 2.5) {
+      const double yaw = test::yawOf(sim.chassisPose());
+      const double turn = test::wrapAngle(std::atan2(-p.y(), 3.0 - p.x()) - yaw);
+      sim.setTrackSpeeds(turn > 0 ? -0.4 : 0.4, turn > 0 ? 0.4 : -0.4);
+      sim.run(std::abs(turn) / 0.5);
+      sim.setTrackSpeeds(0.5, 0.5);
+      sim.run(2.0);
+      t += std::abs(turn) / 0.5 + 2.0;
+    }
+  }
+  std::printf("flippers, rubble %.0f s: worst planar %.2e m, hinge %.2e m\n", seconds, worst_planar,
+              worst_hinge);
+  return worst_hinge;
+}
+
+// Issue 16's acceptance for the chain (hinges <= 5 mm, planar <= 3 mm over ten minutes).
+// Known failure: see docs/findings.md (2026-12-16); run with --gtest_also_run_disabled_tests.
+TEST(Stability, DISABLED_TenMinutesWithFlippersOnRubble) {
+  randomFlipperDrive(600.0, 4243);
 }
 
 }  // namespace
