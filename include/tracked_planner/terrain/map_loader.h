@@ -6,6 +6,8 @@
 #include <octomap/OcTree.h>
 #include <Eigen/Core>
 
+#include "tracked_planner/terrain/map_conditioning.h"
+
 namespace tracked_planner::terrain {
 
 /// @brief How a map source is turned into an octree.
@@ -18,9 +20,15 @@ struct MapLoadOptions {
   Eigen::Vector3d translate = Eigen::Vector3d::Zero();
   /// Voxel-grid filter leaf (m) applied to point clouds before insertion; 0 disables it.
   double voxel_filter = 0.0;
+  /// Condition sensor maps (every source but builtin worlds, which are clean by construction)
+  /// as conditionMap() says; off for the map as it was recorded.
+  bool condition = true;
+  /// What conditioning does.
+  ConditioningSettings conditioning;
 };
 
-/// @brief Loads a map from a file (.bt, .ot, .pcd, .ply, .stl) or `builtin:NAME[:k=v,...]`.
+/// @brief Loads a map from a file (.bt, .ot, .pcd, .ply, .stl), `builtin:NAME[:k=v,...]` or a
+/// simulated scan of either, `scan:[k=v,...:]MAP` (scan_source.h), voxelised at the resolution.
 ///
 /// Throws tracked_planner::Error(kInvalidInput) with a one-line message naming the problem
 /// (missing file, unknown extension, truncated data, bad resolution, ...).

@@ -10,7 +10,9 @@ namespace tracked_planner::terrain {
 class WorldSpec {
  public:
   /// @brief Parses the spec; throws Error(kInvalidInput) on malformed or non-finite values.
-  explicit WorldSpec(const std::string& spec);
+  ///
+  /// Messages name the spec as `label`, by default "builtin world 'NAME'".
+  explicit WorldSpec(const std::string& spec, const std::string& label = "");
 
   /// @brief The world's name (text before the first ':').
   const std::string& name() const { return name_; }
@@ -23,6 +25,7 @@ class WorldSpec {
 
  private:
   std::string name_;
+  std::string label_;
   std::map<std::string, double> values_;
   std::set<std::string> known_;
 };
