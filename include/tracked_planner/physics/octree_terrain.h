@@ -2,6 +2,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <unordered_map>
 #include <vector>
 
@@ -97,6 +98,8 @@ class OctreeTerrain {
                               const octomap::OcTreeKey& hi);
   /// The cached surface normal of a leaf (computed on first use; the reference stays valid).
   const Eigen::Vector3d& cachedNormal(const Eigen::Vector3d& centre, double size, unsigned depth);
+  // The normal of the plane fitted to the column tops around a floor leaf, if it is one.
+  std::optional<Eigen::Vector3d> floorNormal(const Eigen::Vector3d& centre, double size) const;
 
   std::shared_ptr<const octomap::OcTree> tree_;
   bool has_leaves_ = false;

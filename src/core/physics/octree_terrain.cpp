@@ -5,6 +5,7 @@
 #include <limits>
 #include <mutex>
 #include <numeric>
+#include <optional>
 
 #include "tracked_planner/common/status.h"
 #include "tracked_planner/physics/ode_runtime.h"
@@ -223,6 +224,61 @@ Eigen::Vector3d OctreeTerrain::surfaceNormal(const Eigen::Vector3d& centre, doub
   return cachedNormal(centre, size, depth);
 }
 
+std::optional<Eigen::Vector3d> OctreeTerrain::floorNormal(const Eigen::Vector3d& centre,
+                                                          double size) const {
+  // Only a single-cell top leaf with free space above it and a floor around it whose column
+  // tops lie within one cell of its own: a floor up to one cell of noise.
+  if (size > tree_->getResolution() * 1.5) return std::nullopt;
+  const Eigen::Vector3d up(0.0, 0.0, size);
+  if (occupied(centre + up)) return std::nullopt;
+  constexpr int kRadius = 2;
+  double sx = 0, sy = 0, sz = 0, sxx = 0, syy = 0, sxy = 0, sxz = 0, syz = 0;
+  int count = 0;
+  bool differs = false;
+  for (int dx = -kRadius; dx <= kRadius; ++dx) {
+    for (int dy = -kRadius; dy <= kRadius; ++dy) {
+      const Eigen::Vector3d c = centre + Eigen::Vector3d(dx * size, dy * size, 0.0);
+      if (occupied(c + 2.0 * up)) return std::nullopt;  // a wall or a step: not a floor
+      double top;
+      if (occupied(c + up)) {
+        top = 1.0;
+      } else if (occupied(c)) {
+        top = 0.0;
+      } else if (occupied(c - up)) {
+        top = -1.0;
+      } else {
+        for (int k = 2; k <= 4; ++k) {
+          if (occupied(c - k * up)) return std::nullopt;  // a step down: not a floor
+        }
+        continue;  // a gap in the scan, or the map's edge
+      }
+      differs = differs || top != 0.0;
+      const double x = dx, y = dy;
+      sx += x;
+      sy += y;
+      sz += top;
+      sxx += x * x;
+      syy += y * y;
+      sxy += x * y;
+      sxz += x * top;
+      syz += y * top;
+      ++count;
+    }
+  }
+  if (count < 13) return std::nullopt;  // too little floor around
+  if (!differs) return Eigen::Vector3d::UnitZ();
+  // Least squares z = a x + b y + c in cell units, centred.
+  const double mx = sx / count, my = sy / count, mz = sz / count;
+  const double cxx = sxx / count - mx * mx, cyy = syy / count - my * my,
+               cxy = sxy / count - mx * my;
+  const double cxz = sxz / count - mx * mz, cyz = syz / count - my * mz;
+  const double det = cxx * cyy - cxy * cxy;
+  if (det <= 1e-9) return std::nullopt;
+  const double a = (cxz * cyy - cyz * cxy) / det;
+  const double b = (cyz * cxx - cxz * cxy) / det;
+  return Eigen::Vector3d(-a, -b, 1.0).normalized();
+}
+
 const Eigen::Vector3d& OctreeTerrain::cachedNormal(const Eigen::Vector3d& centre, double size,
                                                    unsigned depth) {
   const octomap::OcTreeKey key = tree_->coordToKey(centre.x(), centre.y(), centre.z());
@@ -231,6 +287,8 @@ const Eigen::Vector3d& OctreeTerrain::cachedNormal(const Eigen::Vector3d& centre
       (static_cast<std::uint64_t>(key[2]) << 32) | (static_cast<std::uint64_t>(depth) << 48);
   auto it = normal_cache_.find(id);
   if (it != normal_cache_.end()) return it->second;
+  if (const auto fitted = floorNormal(centre, size))
+    return normal_cache_.emplace(id, *fitted).first->second;
   // Occupancy gradient over the 26-neighbourhood: points from solid to empty.
   Eigen::Vector3d n = Eigen::Vector3d::Zero();
   for (int dx = -1; dx <= 1; ++dx) {
