@@ -2,11 +2,16 @@
 #include <memory>
 #include <string>
 
+#include <pcl/io/pcd_io.h>
+
 #include "cli/cli_parsing.h"
 #include "cli/commands.h"
+#include "tracked_planner/common/status.h"
 #include "tracked_planner/terrain/map_loader.h"
 #include "tracked_planner/terrain/map_summary.h"
 #include "tracked_planner/terrain/octree_io.h"
+#include "tracked_planner/terrain/path_utils.h"
+#include "tracked_planner/terrain/scan_source.h"
 
 namespace tracked_planner::cli {
 namespace {
@@ -19,17 +24,29 @@ struct ConvertArgs {
   std::string translate = "0,0,0";
   double voxel_filter = 0.0;
   bool json = false;
+  bool raw = false;
 };
 
 void runConvert(const ConvertArgs& args) {
   terrain::MapLoadOptions options;
   options.resolution = args.resolution;
+  options.condition = !args.raw;
   options.scale = args.scale;
   const auto t = parseNumbers(args.translate, 3, "--translate");
   options.translate = Eigen::Vector3d(t[0], t[1], t[2]);
   options.voxel_filter = args.voxel_filter;
   const auto tree = terrain::loadMap(args.in, options);
-  if (!args.out.empty()) terrain::writeOctreeFile(*tree, args.out);
+  if (terrain::lowerExtension(args.out) == ".pcd") {
+    // The cloud itself, for scans to be voxelised or filtered elsewhere.
+    if (!terrain::isScanSource(args.in)) {
+      throw Error(Status::kInvalidInput, "--out .pcd is for scan: sources only");
+    }
+    if (pcl::io::savePCDFileBinary(args.out, terrain::loadScanCloud(args.in)) != 0) {
+      throw Error(Status::kError, "cannot write " + args.out);
+    }
+  } else if (!args.out.empty()) {
+    terrain::writeOctreeFile(*tree, args.out);
+  }
   const terrain::MapSummary summary = terrain::summarizeMap(*tree);
   if (args.json) {
     auto j = toJson(summary);
@@ -52,8 +69,13 @@ void registerConvertCommand(CLI::App& app) {
       "convert",
       "Convert a point cloud (.pcd/.ply), mesh (.stl), octree (.bt/.ot) or builtin:NAME "
       "to an OctoMap and summarise it");
-  cmd->add_option("--in", args->in, "input file or builtin:NAME[:k=v,...]")->required();
-  cmd->add_option("--out", args->out, "output octree (.bt or .ot); omit to only summarise");
+  cmd->add_option("--in", args->in,
+                  "input file, builtin:NAME[:k=v,...] or scan:[k=v,...:]MAP (a simulated scan)")
+      ->required();
+  cmd->add_option(
+      "--out", args->out,
+      "output octree (.bt or .ot), or the point cloud of a scan: source (.pcd); omit to only "
+      "summarise");
   cmd->add_option("--resolution", args->resolution,
                   "voxel size in m for clouds, meshes and builtin worlds")
       ->capture_default_str();
@@ -66,6 +88,8 @@ void registerConvertCommand(CLI::App& app) {
                   "PCL voxel-grid leaf (m) applied to clouds first; 0 = off")
       ->capture_default_str();
   cmd->add_flag("--json", args->json, "print a JSON summary on stdout");
+  cmd->add_flag("--raw", args->raw,
+                "use a sensor map as recorded, without conditioning (docs/architecture.md)");
   cmd->callback([args] { runConvert(*args); });
 }
 

@@ -34,6 +34,7 @@ struct HeuristicArgs {
   double goal_radius = 0.3;
   double resolution = 0.05;
   bool json = false;
+  bool raw = false;
 };
 
 Eigen::Vector3d parsePoint(const std::string& text, const std::string& what) {
@@ -133,6 +134,7 @@ void writeCsv(const Heuristic& h, const std::string& path) {
 void runHeuristic(const HeuristicArgs& args) {
   terrain::MapLoadOptions options;
   options.resolution = args.resolution;
+  options.condition = !args.raw;
   const auto tree = terrain::loadMap(args.map, options);
 
   Eigen::Vector3d goal;
@@ -251,6 +253,8 @@ void registerHeuristicCommand(CLI::App& app) {
                   "write a top view coloured by cost-to-go (and a side view for multi-level maps)");
   cmd->add_option("--csv", args->csv, "write every vertex with its attributes and label as CSV");
   cmd->add_flag("--json", args->json, "print a JSON report on stdout");
+  cmd->add_flag("--raw", args->raw,
+                "use a sensor map as recorded, without conditioning (docs/architecture.md)");
   cmd->callback([args] { runHeuristic(*args); });
 }
 

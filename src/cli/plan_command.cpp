@@ -47,6 +47,7 @@ struct PlanArgs {
   std::string planner_config = configPath("planner.yaml");
   std::string traversability_config = configPath("traversability.yaml");
   bool json = false;
+  bool raw = false;
   bool no_png = false;
 };
 
@@ -88,6 +89,7 @@ int runPlan(const PlanArgs& a) {
   request.settings = settingsFrom(a);
   terrain::MapLoadOptions options;
   options.resolution = a.resolution;
+  options.condition = !a.raw;
   std::shared_ptr<octomap::OcTree> map;
   // Builtin worlds know their conventional start and goal, used when none is given.
   if (a.map.rfind("builtin:", 0) == 0) {
@@ -198,6 +200,8 @@ void registerPlanCommand(CLI::App& app) {
       ->capture_default_str();
   cmd->add_flag("--no-png", a->no_png, "skip plan.png");
   cmd->add_flag("--json", a->json, "print result.json on stdout");
+  cmd->add_flag("--raw", a->raw,
+                "use a sensor map as recorded, without conditioning (docs/architecture.md)");
   cmd->callback([a] {
     const int rc = runPlan(*a);
     if (rc != 0) throw ExitCode{rc};

@@ -17,6 +17,7 @@
 #include "tracked_planner/physics/robot_config.h"
 #include "tracked_planner/physics/simulation.h"
 #include "tracked_planner/terrain/map_loader.h"
+#include "tracked_planner/terrain/surface_placement.h"
 
 namespace tracked_planner::cli {
 namespace {
@@ -29,6 +30,7 @@ struct SimulateArgs {
   std::string robot;
   double resolution = 0.05;
   bool json = false;
+  bool raw = false;
 };
 
 // Flipper targets are NaN when an entry keeps them (vl,vr,seconds).
@@ -93,10 +95,14 @@ void runSimulate(const SimulateArgs& args) {
       physics::loadRobotConfig(args.robot.empty() ? configPath("robot.yaml") : args.robot);
   terrain::MapLoadOptions options;
   options.resolution = args.resolution;
+  options.condition = !args.raw;
   const auto map = terrain::loadMap(args.map, options);
 
   physics::Simulation sim(map, robot.vehicle, model, robot.world);
-  sim.placeRobot(start[0], start[1], start[2], start[3]);
+  // The start is put on the surface nearest its z, as the planner does.
+  const double placed_z =
+      terrain::placeOnSurface(*map, Eigen::Vector3d(start[0], start[1], start[2]), {}).position.z();
+  sim.placeRobot(start[0], start[1], placed_z, start[3]);
   const Eigen::Vector3d p0 = sim.chassisPose().translation();
   const double t0 = sim.time();
   double distance = 0.0, max_planar = 0.0, max_hinge = 0.0, body_speed_sum = 0.0;
@@ -158,6 +164,7 @@ void runSimulate(const SimulateArgs& args) {
     nlohmann::json j;
     j["status"] = "ok";
     j["model"] = physics::toString(model);
+    j["start"] = {start[0], start[1], placed_z, start[3]};
     j["final_pose"] = {{"x", pose.translation().x()},
                        {"y", pose.translation().y()},
                        {"z", pose.translation().z()},
@@ -222,6 +229,8 @@ void registerSimulateCommand(CLI::App& app) {
                   "voxel size (m) for builtin worlds, clouds and meshes")
       ->capture_default_str();
   cmd->add_flag("--json", args->json, "print JSON on stdout");
+  cmd->add_flag("--raw", args->raw,
+                "use a sensor map as recorded, without conditioning (docs/architecture.md)");
   cmd->callback([args] { runSimulate(*args); });
 }
 
