@@ -37,3 +37,4 @@ traversability:
   # Lookup and goal.
   lookup_max_distance: 0.5   # h(p) is unknown farther than this from every vertex
   goal_snap_tolerance: 0.5
+  start_snap_tolerance: 0.3  # the start goes onto the surface nearest its z within this

@@ -186,9 +186,10 @@ void planInChild(const BenchArgs& a, const BenchConfig& config, const planning::
   // Both with the planner's validity: a replay that turns unhealthy (leaves the map, blows up)
   // stops there, with the reason, and only the simulated part counts for its real-time factor.
   const planning::ValidationChecks checks = planning::validationChecksFor(request.settings);
+  const Eigen::Vector4d start = r.start ? *r.start : request.start;  // as the planner placed it
   const auto ts = Clock::now();
   const planning::ValidationResult vs = planning::validatePlan(
-      sc.map, robot, physics::ModelType::kSurface, request.start, r.path, r.goal,
+      sc.map, robot, physics::ModelType::kSurface, start, r.path, r.goal,
       request.settings.goal_radius, request.settings.propagation_step, checks);
   const double surface_replay_s = secondsSince(ts);
   channel.send({{"stage", "surface_replay"},
@@ -196,7 +197,7 @@ void planInChild(const BenchArgs& a, const BenchConfig& config, const planning::
                 {"surface_replayed_s", vs.failure.empty() ? path_s : vs.failure_time_s}});
   const auto tc = Clock::now();
   const planning::ValidationResult v = planning::validatePlan(
-      sc.map, robot, physics::ModelType::kChain, request.start, r.path, r.goal,
+      sc.map, robot, physics::ModelType::kChain, start, r.path, r.goal,
       request.settings.goal_radius, request.settings.propagation_step, checks);
   const double chain_replay_s = secondsSince(tc);
   const double replayed_s = v.failure.empty() ? path_s : v.failure_time_s;

@@ -44,6 +44,9 @@ nlohmann::json toJson(const planning::PlanResult& r) {
           {"seed", r.seed},
           {"validated", r.validated},
           {"validation_goal_distance_m", number(r.validation_goal_distance_m)},
+          {"start",
+           r.start ? nlohmann::json({(*r.start)[0], (*r.start)[1], (*r.start)[2], (*r.start)[3]})
+                   : nlohmann::json(nullptr)},
           {"goal", {r.goal.x(), r.goal.y(), r.goal.z()}},
           {"goal_yaw", r.goal_yaw ? nlohmann::json(*r.goal_yaw) : nlohmann::json(nullptr)},
           {"h_start", number(r.h_start)},

@@ -9,6 +9,7 @@
 #include "tracked_planner/planning/plan_validation.h"
 #include "tracked_planner/ros/markers.h"
 #include "tracked_planner/ros/octomap_conversions.h"
+#include "tracked_planner/terrain/map_conditioning.h"
 
 namespace tracked_planner::ros_layer {
 namespace {
@@ -88,6 +89,11 @@ void fill(const planning::PlanResult& r, const std::string& frame, Response& res
   res.goal.x = r.goal.x();
   res.goal.y = r.goal.y();
   res.goal.z = r.goal.z();
+  if (r.start) {
+    res.start.x = (*r.start)[0];
+    res.start.y = (*r.start)[1];
+    res.start.z = (*r.start)[2];
+  }
 }
 
 planning::PlanResult failure(Status status, const std::string& message) {
@@ -146,8 +152,10 @@ void PlannerNode::onMap(const tracked_planner::Octomap::ConstPtr& msg) {
       if (last_map_ && sameMap(*last_map_, *msg)) return;
     }
     // The stream's size, node count, nesting and extent are checked before any allocation.
-    auto planner = std::make_shared<planning::TrackedPlanner>(
-        messageToTree(*msg, params_.map_limits), params_.robot, params_.traversability);
+    auto tree = messageToTree(*msg, params_.map_limits);
+    if (params_.condition_map) terrain::conditionMap(*tree, {});
+    auto planner =
+        std::make_shared<planning::TrackedPlanner>(tree, params_.robot, params_.traversability);
     std::lock_guard<std::mutex> lock(planner_mutex_);
     planner_ = std::move(planner);  // a running plan holds its own reference to the old one
     last_map_ = msg;

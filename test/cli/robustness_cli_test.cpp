@@ -73,8 +73,8 @@ TEST(RobustnessCli, BadPlanArgumentsAreTypedErrors) {
       {"--planner astar", "invalid_input", "unknown planner 'astar'"},
       {"--planner-config " + yaml_key, "invalid_input", "unknown key planner.bogus_key"},
       {"--planner-config " + yaml_param, "invalid_input", "has no parameter 'bogus_param'"},
-      {"--goal 5,0,3", "invalid_goal", ""},         // in the air
-      {"--start 3,0,-0.1,0", "invalid_start", ""},  // inside the step
+      {"--goal 5,0,3", "invalid_goal", ""},          // in the air
+      {"--start 3,0,-0.25,0", "invalid_start", ""},  // 0.4 m inside the step
   };
   for (const auto& c : cases) {
     const std::string out = tmp("bad_out");

@@ -76,6 +76,8 @@ struct PlanResult {
   /// Chassis poses every propagation step of the validation run (dense path); when the
   /// re-simulation stopped at an unhealthy state it ends there, off that grid.
   std::vector<Eigen::Isometry3d> trajectory;
+  /// The start as placed on the surface (x, y, ground-contact z, yaw); unset if it was not.
+  std::optional<Eigen::Vector4d> start;
   Eigen::Vector3d goal = Eigen::Vector3d::Zero();  ///< the goal snapped to the surface
   std::optional<double> goal_yaw;                  ///< the requested heading, if any
   double h_start = std::numeric_limits<double>::quiet_NaN();

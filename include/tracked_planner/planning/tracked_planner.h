@@ -36,6 +36,8 @@ class TrackedPlanner {
 
  private:
   PlanResult planOrThrow(const PlanRequest& request, const PlanCallbacks& callbacks);
+  // The start on the surface nearest its z (terrain::placeOnSurface); throws kInvalidStart.
+  Eigen::Vector4d placedStart(const Eigen::Vector4d& start) const;
 
   std::shared_ptr<const octomap::OcTree> map_;
   physics::RobotConfig robot_;

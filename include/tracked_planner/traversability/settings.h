@@ -80,6 +80,8 @@ struct TraversabilitySettings {
   double lookup_max_distance = 0.5;
   /// @brief A goal is snapped to the nearest traversable vertex within this distance.
   double goal_snap_tolerance = 0.5;
+  /// @brief A start is placed on the surface nearest its z when that is within this height (m).
+  double start_snap_tolerance = 0.3;
 };
 
 /// @brief Throws Error(kInvalidInput) naming the first bad value.

@@ -31,6 +31,7 @@
 #include "tracked_planner/planning/planner_factory.h"
 #include "tracked_planner/planning/replay_propagator.h"
 #include "tracked_planner/planning/search_stop.h"
+#include "tracked_planner/terrain/surface_placement.h"
 
 namespace tracked_planner::planning {
 namespace ob = ompl::base;
@@ -262,7 +263,7 @@ void collectResult(const Problem& p, ob::PlannerStatus status, StopReason stop_r
     result->path = pathOf(*p.space, path);
     result->goal_distance_m = p.goal->distanceGoal(path.getState(path.getStateCount() - 1));
     const ValidationResult v =
-        validatePlan(map, robot, s.model, request.start, result->path, heuristic.goal(),
+        validatePlan(map, robot, s.model, *result->start, result->path, heuristic.goal(),
                      s.goal_radius, s.propagation_step, p.checks);
     // The goal's own measure (heading included) on the re-simulation's final pose; it is below
     // the radius only when the position is within it and the heading within its tolerance. A
@@ -310,6 +311,15 @@ std::shared_ptr<const traversability::TraversabilityGraph> TrackedPlanner::graph
   return graph_;
 }
 
+Eigen::Vector4d TrackedPlanner::placedStart(const Eigen::Vector4d& start) const {
+  terrain::PlacementOptions options;
+  options.tolerance = traversability_.start_snap_tolerance;
+  options.max_step = traversability_.max_step;
+  options.clearance = traversability_.min_clearance;
+  const terrain::PlacedPoint placed = terrain::placeOnSurface(*map_, start.head<3>(), options);
+  return Eigen::Vector4d(start[0], start[1], placed.position.z(), start[3]);
+}
+
 PlanResult TrackedPlanner::plan(const PlanRequest& request, const PlanCallbacks& callbacks) {
   try {
     return planOrThrow(request, callbacks);
@@ -347,8 +357,10 @@ PlanResult TrackedPlanner::planOrThrow(const PlanRequest& request, const PlanCal
     throw Error(Status::kTimeout, "cancelled before the search started");
   }
 
+  result.start = placedStart(request.start);
   physics::Simulation start_sim(map_, robot_.vehicle, s.model, robot_.world);
-  start_sim.placeRobot(request.start[0], request.start[1], request.start[2], request.start[3]);
+  const Eigen::Vector4d& start = *result.start;
+  start_sim.placeRobot(start[0], start[1], start[2], start[3]);
   result.h_start =
       heuristic->h(contactPointOf(start_sim.chassisPose(), robot_.vehicle.groundOffset()));
   if (result.h_start == std::numeric_limits<double>::infinity()) {

@@ -37,6 +37,7 @@ const YamlFields<TraversabilitySettings>& fields() {
     f.add("gap_weight", &S::gap_weight, 0.0, 1e3);
     f.add("lookup_max_distance", &S::lookup_max_distance, 1e-3, 100.0);
     f.add("goal_snap_tolerance", &S::goal_snap_tolerance, 1e-3, 100.0);
+    f.add("start_snap_tolerance", &S::start_snap_tolerance, 1e-3, 100.0);
     f.add("unknown_is_free", &S::unknown_is_free);
     f.add("min_obstacle_voxels", &S::min_obstacle_voxels);
     f.add("min_normal_neighbours", &S::min_normal_neighbours);

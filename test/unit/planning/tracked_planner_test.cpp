@@ -55,6 +55,27 @@ TEST(TrackedPlanner, StepIsSolvedValidatedAndDeterministic) {
   expectSolved("step");
 }
 
+TEST(TrackedPlanner, PlacesTheStartOnTheNearestSurfaceAndReportsIt) {
+  // step: ground z = 0 before x = 2 m, the step's top (0.15 m) after it.
+  const LoadedScenario sc = loadScenario("step");
+  TrackedPlanner planner(sc.map, test::shippedRobot(), test::shippedTraversability());
+  for (const double z : {-0.2, 0.2}) {
+    PlanRequest r = requestFor(sc.scenario, 1);
+    r.start = Eigen::Vector4d(0.0, 0.0, z, 0.0);
+    r.settings.time_limit = 2.0;
+    const PlanResult result = planner.plan(r);
+    ASSERT_TRUE(result.start.has_value()) << z << ": " << result.message;
+    EXPECT_NEAR((*result.start)[2], 0.0, 1e-9) << z;
+    EXPECT_NE(result.status, Status::kInvalidStart) << z << ": " << result.message;
+  }
+  PlanRequest r = requestFor(sc.scenario, 1);
+  r.start = Eigen::Vector4d(3.0, 0.0, 0.3, 0.0);
+  r.settings.time_limit = 2.0;
+  const PlanResult on_step = planner.plan(r);
+  ASSERT_TRUE(on_step.start.has_value()) << on_step.message;
+  EXPECT_NEAR((*on_step.start)[2], 0.15, 1e-9);
+}
+
 class BadRequests : public ::testing::Test {
  protected:
   LoadedScenario sc = loadScenario("step");
@@ -89,7 +110,7 @@ TEST_F(BadRequests, EachGetsItsTypedStatusAndAMessage) {
       {"goal off the map", [](PlanRequest& r) { r.goal = Eigen::Vector3d(50.0, 0.0, 0.0); },
        Status::kInvalidGoal},
       {"start inside the step",
-       [](PlanRequest& r) { r.start = Eigen::Vector4d(3.0, 0.0, -0.1, 0.0); },
+       [](PlanRequest& r) { r.start = Eigen::Vector4d(3.0, 0.0, -0.25, 0.0); },
        Status::kInvalidStart},
       {"start off the map", [](PlanRequest& r) { r.start = Eigen::Vector4d(40.0, 0.0, 0.0, 0.0); },
        Status::kInvalidStart},
