@@ -13,6 +13,7 @@ max_map_nodes: 20000000      # octree nodes (about 0.8 GB)
 max_map_columns: 67108864    # x/y cells of the occupied bounding box (e.g. 400 x 400 m at 5 cm)
 max_marker_motions: 50000    # expanded motions drawn (evenly subsampled beyond)
 max_marker_vertices: 200000  # traversability vertices drawn (evenly subsampled beyond)
+condition_map: true          # received maps are conditioned as sensor maps (docs/architecture.md, Map input)
 use_goal_heading: false      # true: reach the goal pose's heading too (planner goal_yaw_tolerance_deg); an all-zero quaternion still means any heading
 # Core settings files (defaults of every request).
 robot_config: $(find tracked_planner)/config/robot.yaml

@@ -35,6 +35,7 @@ planning::LoadedScenario loadBenchScenario(const std::string& name,
   s.goal_radius = 0.5;
   terrain::MapLoadOptions options;
   options.resolution = s.resolution;
+  options.condition = true;  // as the planner's commands load sensor maps
   loaded.map = terrain::loadMap(real_scan_path, options);
   return loaded;
 }

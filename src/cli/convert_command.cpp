@@ -24,13 +24,13 @@ struct ConvertArgs {
   std::string translate = "0,0,0";
   double voxel_filter = 0.0;
   bool json = false;
-  bool raw = false;
+  bool condition = false;
 };
 
 void runConvert(const ConvertArgs& args) {
   terrain::MapLoadOptions options;
   options.resolution = args.resolution;
-  options.condition = !args.raw;
+  options.condition = args.condition;
   options.scale = args.scale;
   const auto t = parseNumbers(args.translate, 3, "--translate");
   options.translate = Eigen::Vector3d(t[0], t[1], t[2]);
@@ -88,8 +88,8 @@ void registerConvertCommand(CLI::App& app) {
                   "PCL voxel-grid leaf (m) applied to clouds first; 0 = off")
       ->capture_default_str();
   cmd->add_flag("--json", args->json, "print a JSON summary on stdout");
-  cmd->add_flag("--raw", args->raw,
-                "use a sensor map as recorded, without conditioning (docs/architecture.md)");
+  cmd->add_flag("--condition", args->condition,
+                "condition a sensor map as the planner does (docs/architecture.md, Map input)");
   cmd->callback([args] { runConvert(*args); });
 }
 

@@ -92,6 +92,7 @@ PlannerNodeParams loadPlannerNodeParams(const ros::NodeHandle& pnh) {
   p.max_marker_motions = readCount(pnh, "max_marker_motions", p.max_marker_motions);
   p.max_marker_vertices = readCount(pnh, "max_marker_vertices", p.max_marker_vertices);
   read(pnh, "use_goal_heading", p.use_goal_heading, "a bool");
+  read(pnh, "condition_map", p.condition_map, "a bool");
   p.robot = loadFile(pnh, "robot_config",
                      [](const std::string& f) { return physics::loadRobotConfig(f); });
   p.traversability = loadFile(pnh, "traversability_config", [](const std::string& f) {

@@ -24,6 +24,8 @@ struct PlannerNodeParams {
   /// Plan to the goal pose's heading too (within the planner's goal_yaw_tolerance_deg); false:
   /// the goal is a position and its orientation is ignored.
   bool use_goal_heading = false;
+  /// Condition every received map as sensor maps are (terrain::conditionMap); false: as sent.
+  bool condition_map = true;
   physics::RobotConfig robot;                             ///< from `robot_config`
   traversability::TraversabilitySettings traversability;  ///< from `traversability_config`
   planning::PlannerSettings planner;  ///< `planner_config`, then the per-key overrides

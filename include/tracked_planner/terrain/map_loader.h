@@ -21,8 +21,8 @@ struct MapLoadOptions {
   /// Voxel-grid filter leaf (m) applied to point clouds before insertion; 0 disables it.
   double voxel_filter = 0.0;
   /// Condition sensor maps (every source but builtin worlds, which are clean by construction)
-  /// as conditionMap() says; off for the map as it was recorded.
-  bool condition = true;
+  /// as conditionMap() says, for planning on them; off: the map as recorded.
+  bool condition = false;
   /// What conditioning does.
   ConditioningSettings conditioning;
 };

@@ -106,20 +106,29 @@ TEST(ScanSimulator, OcclusionLeavesAShadowBehindARiserAndSamplesItsFace) {
   EXPECT_GT(riser.max, 0.45);
   // Without occlusion the top is there.
   s.occlusion = false;
-  EXPECT_GT(zIn(scanOf("step:h=0.5", s), 2.05, 5.0, -1.0, 1.0).n, 10000u);
+  EXPECT_GT(zIn(scanOf("step:h=0.5", s), 2.05, 5.0, -1.0, 1.0).n, 9000u);  // 2.95 m x 2 m
 }
 
 TEST(ScanSimulator, ScanSourceLoadsAsAMapAndRejectsBadSettings) {
   MapLoadOptions options;
   options.resolution = 0.05;
   const auto tree = loadMap("scan:noise=0.005,seed=2:builtin:flat", options);
-  // The floor's points straddle z = 0: voxels on both sides of it, none far away.
-  ASSERT_NE(tree->search(0.025, 0.025, 0.025), nullptr);
-  double x0, y0, z0, x1, y1, z1;
-  tree->getMetricMin(x0, y0, z0);
-  tree->getMetricMax(x1, y1, z1);
-  EXPECT_NEAR(z0, -0.05, 1e-6);
-  EXPECT_NEAR(z1, 0.05, 1e-6);
+  // The floor's points straddle z = 0: voxels on both sides of it in the middle of the floor,
+  // none a voxel further away.
+  int below = 0, above = 0;
+  for (double x = -1.0; x < 1.0; x += 0.05) {
+    for (double y = -1.0; y < 1.0; y += 0.05) {
+      auto occupied = [&](double z) {
+        const auto* node = tree->search(x + 0.025, y + 0.025, z);
+        return node != nullptr && tree->isNodeOccupied(node);
+      };
+      below += occupied(-0.025);
+      above += occupied(0.025);
+      EXPECT_FALSE(occupied(-0.075) || occupied(0.075)) << x << ", " << y;
+    }
+  }
+  EXPECT_GT(below, 1000);
+  EXPECT_GT(above, 1000);
   EXPECT_NO_THROW(loadMap("scan:builtin:step", options));
   for (const char* bad : {"scan:noise=-1:builtin:flat", "scan:colour=1:builtin:flat",
                           "scan:noise=0.01", "scan:", "scan:scan:builtin:flat",
