@@ -14,6 +14,15 @@ bool aabbOverlap(dGeomID a, dGeomID b) {
          y[4] <= x[5];
 }
 
+// Distance between a hinge's two anchors (0 when the joint holds).
+double hingeGap(dJointID hinge) {
+  dVector3 a1, a2;
+  dJointGetHingeAnchor(hinge, a1);
+  dJointGetHingeAnchor2(hinge, a2);
+  return std::sqrt((a1[0] - a2[0]) * (a1[0] - a2[0]) + (a1[1] - a2[1]) * (a1[1] - a2[1]) +
+                   (a1[2] - a2[2]) * (a1[2] - a2[2]));
+}
+
 // The chain model splits a flipper's mass between its frame and its two wheels.
 constexpr double kFlipperFrameShare = 0.7;
 constexpr double kFlipperBaseWheelShare = 0.2;
@@ -416,26 +425,15 @@ double ChainTrackModel::tensionerExtension(int index) const {
 
 double ChainTrackModel::loopHingeGapSum(int index) const {
   double sum = 0.0;
-  for (dJointID h : pairs_[index / 2].loop[index % 2].hinges) {
-    dVector3 a1, a2;
-    dJointGetHingeAnchor(h, a1);
-    dJointGetHingeAnchor2(h, a2);
-    sum += std::sqrt((a1[0] - a2[0]) * (a1[0] - a2[0]) + (a1[1] - a2[1]) * (a1[1] - a2[1]) +
-                     (a1[2] - a2[2]) * (a1[2] - a2[2]));
-  }
+  for (dJointID h : pairs_[index / 2].loop[index % 2].hinges)
+    sum += hingeGap(h);
   return sum;
 }
 
 double ChainTrackModel::loopHingeError(int index) const {
   double worst = 0.0;
-  for (dJointID h : pairs_[index / 2].loop[index % 2].hinges) {
-    dVector3 a1, a2;
-    dJointGetHingeAnchor(h, a1);
-    dJointGetHingeAnchor2(h, a2);
-    worst = std::max(
-        worst, std::sqrt((a1[0] - a2[0]) * (a1[0] - a2[0]) + (a1[1] - a2[1]) * (a1[1] - a2[1]) +
-                         (a1[2] - a2[2]) * (a1[2] - a2[2])));
-  }
+  for (dJointID h : pairs_[index / 2].loop[index % 2].hinges)
+    worst = std::max(worst, hingeGap(h));
   return worst;
 }
 

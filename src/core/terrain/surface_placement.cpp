@@ -1,4 +1,5 @@
 #include "tracked_planner/terrain/surface_placement.h"
+#include "tracked_planner/common/point_text.h"
 
 #include <algorithm>
 #include <cmath>
@@ -15,18 +16,11 @@ namespace {
   throw Error(Status::kInvalidStart, why);
 }
 
-std::string describe(const Eigen::Vector3d& p) {
-  std::ostringstream os;
-  os.precision(4);
-  os << "(" << p.x() << ", " << p.y() << ", " << p.z() << ")";
-  return os.str();
-}
-
 }  // namespace
 
 PlacedPoint placeOnSurface(const octomap::OcTree& tree, const Eigen::Vector3d& point,
                            const PlacementOptions& options) {
-  if (!point.allFinite()) invalidStart("start " + describe(point) + " is not finite");
+  if (!point.allFinite()) invalidStart("start " + pointText(point) + " is not finite");
   for (double v : {options.tolerance, options.radius, options.max_step, options.clearance}) {
     if (!std::isfinite(v) || v < 0.0) {
       throw Error(Status::kInvalidInput, "start placement options must be finite and >= 0");
@@ -39,7 +33,7 @@ PlacedPoint placeOnSurface(const octomap::OcTree& tree, const Eigen::Vector3d& p
   if (point.x() < x0 || point.x() > x1 || point.y() < y0 || point.y() > y1) {
     std::ostringstream os;
     os.precision(4);
-    os << "start " << describe(point) << " is off the map [" << x0 << ", " << x1 << "] x [" << y0
+    os << "start " << pointText(point) << " is off the map [" << x0 << ", " << x1 << "] x [" << y0
        << ", " << y1 << "]";
     invalidStart(os.str());
   }
@@ -53,14 +47,14 @@ PlacedPoint placeOnSurface(const octomap::OcTree& tree, const Eigen::Vector3d& p
                            std::min(point.z() + options.tolerance + options.clearance + res,
                                     z1 + options.clearance + res));
   if (lo.z() > z1 || hi.z() < z0) {
-    invalidStart("start " + describe(point) + " has no surface within " +
+    invalidStart("start " + pointText(point) + " has no surface within " +
                  std::to_string(options.tolerance) + " m (the map spans z " + std::to_string(z0) +
                  " to " + std::to_string(z1) + ")");
   }
   octomap::OcTreeKey klo, khi;
   if (!tree.coordToKeyChecked(lo.x(), lo.y(), lo.z(), klo) ||
       !tree.coordToKeyChecked(hi.x(), hi.y(), hi.z(), khi)) {
-    invalidStart("start " + describe(point) + " is outside the octree's range");
+    invalidStart("start " + pointText(point) + " is outside the octree's range");
   }
   const int nx = khi[0] - klo[0] + 1, ny = khi[1] - klo[1] + 1, nz = khi[2] - klo[2] + 1;
   std::vector<char> occupied(static_cast<std::size_t>(nx) * ny * nz, 0);
@@ -112,7 +106,7 @@ PlacedPoint placeOnSurface(const octomap::OcTree& tree, const Eigen::Vector3d& p
   if (tops.empty()) {
     std::ostringstream os;
     os.precision(3);
-    os << "start " << describe(point) << " has no surface within " << options.tolerance
+    os << "start " << pointText(point) << " has no surface within " << options.tolerance
        << " m of its height";
     invalidStart(os.str());
   }

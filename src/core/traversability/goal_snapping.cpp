@@ -1,4 +1,5 @@
 #include "tracked_planner/traversability/goal_snapping.h"
+#include "tracked_planner/common/point_text.h"
 
 #include <cmath>
 #include <limits>
@@ -8,30 +9,19 @@
 #include "tracked_planner/traversability/column_offsets.h"
 
 namespace tracked_planner::traversability {
-namespace {
-
-std::string describe(const Eigen::Vector3d& p) {
-  std::ostringstream os;
-  os.precision(4);
-  os << "(" << p.x() << ", " << p.y() << ", " << p.z() << ")";
-  return os.str();
-}
-
-}  // namespace
-
 SnappedGoal snapGoal(const Eigen::Vector3d& goal, const OccupancyColumns& columns,
                      const Surface& surface, const TerrainAttributes& attributes,
                      const WeightedGraph& graph, const VertexLookup& traversable_lookup,
                      const TraversabilitySettings& settings) {
   const double tol = settings.goal_snap_tolerance;
   if (!goal.allFinite())
-    throw Error(Status::kInvalidGoal, "goal " + describe(goal) + " is not finite");
+    throw Error(Status::kInvalidGoal, "goal " + pointText(goal) + " is not finite");
 
   int cx = 0, cy = 0;
   if (!columns.columnOf(goal.x(), goal.y(), &cx, &cy)) {
     std::ostringstream os;
     os.precision(4);
-    os << "goal " << describe(goal) << " is off the map (x " << columns.x(0) << ".."
+    os << "goal " << pointText(goal) << " is off the map (x " << columns.x(0) << ".."
        << columns.x(columns.sizeX() - 1) << ", y " << columns.y(0) << ".."
        << columns.y(columns.sizeY() - 1) << ")";
     throw Error(Status::kInvalidGoal, os.str());
@@ -44,7 +34,7 @@ SnappedGoal snapGoal(const Eigen::Vector3d& goal, const OccupancyColumns& column
     if (goal.z() > bottom && goal.z() < top - tol) {
       std::ostringstream os;
       os.precision(3);
-      os << "goal " << describe(goal) << " is inside an obstacle (occupied from z " << bottom
+      os << "goal " << pointText(goal) << " is inside an obstacle (occupied from z " << bottom
          << " to " << top << ")";
       throw Error(Status::kInvalidGoal, os.str());
     }
@@ -67,7 +57,7 @@ SnappedGoal snapGoal(const Eigen::Vector3d& goal, const OccupancyColumns& column
   if (nearest_any == VertexLookup::kNone || nearest_surface > tol) {
     std::ostringstream os;
     os.precision(3);
-    os << "goal " << describe(goal) << " is not on a surface (in the air?): no surface within "
+    os << "goal " << pointText(goal) << " is not on a surface (in the air?): no surface within "
        << tol << " m";
     for (uint32_t j = surface.column_begin[col + 1]; j > surface.column_begin[col]; --j) {
       if (surface.points[j - 1].z() < goal.z()) {
@@ -82,7 +72,7 @@ SnappedGoal snapGoal(const Eigen::Vector3d& goal, const OccupancyColumns& column
   if (v == VertexLookup::kNone) {
     std::ostringstream os;
     os.precision(3);
-    os << "goal " << describe(goal) << " is on non-traversable terrain ("
+    os << "goal " << pointText(goal) << " is on non-traversable terrain ("
        << toString(attributes.classes[nearest_any]) << ", slope "
        << attributes.slope_deg[nearest_any] << " deg) with no traversable point within " << tol
        << " m";
@@ -91,7 +81,7 @@ SnappedGoal snapGoal(const Eigen::Vector3d& goal, const OccupancyColumns& column
   if (graph.degree(v) == 0) {
     throw Error(
         Status::kUnreachableGoal,
-        "goal " + describe(goal) + " snaps to an isolated point with no traversable neighbour");
+        "goal " + pointText(goal) + " snaps to an isolated point with no traversable neighbour");
   }
   SnappedGoal s;
   s.vertex = v;
