@@ -67,8 +67,6 @@ class Simulation {
   /// @brief Sets the servo targets (rad) of the front pair and the rear pair (clamped to the
   /// joint limits; NaN keeps a target). No effect without flippers.
   void setFlipperTargets(double front, double rear);
-  /// @brief Sets one flipper's servo target (rad), clamped to its limits.
-  void setFlipperTarget(int index, double angle);
   /// @brief Servo targets [fl, fr, rl, rr] (rad).
   std::vector<double> flipperTargets() const;
   /// @brief Joint angles [fl, fr, rl, rr] (rad; 0 in line with the main track, + tip up).

@@ -31,9 +31,10 @@ class SurfaceTrackModel : public VehicleModel {
     TrackPath path;
     std::vector<dGeomID> geoms;
   };
-  /// @brief Adds the geoms of a belt around `centres` (carrier frame, pitch radii `radii`).
-  void addBelt(dBodyID body, int side, double y, const std::vector<Eigen::Vector2d>& centres,
-               const std::vector<double>& radii);
+  /// @brief Adds the geoms of a belt `width` wide around `centres` (carrier frame, pitch radii
+  /// `radii`), its plane at `y`.
+  void addBelt(dBodyID body, int side, double y, double width,
+               const std::vector<Eigen::Vector2d>& centres, const std::vector<double>& radii);
   /// @brief This step's terrain contacts of one belt, merged and moving at its track speed.
   void beltContacts(const Belt& belt, const ContactMaterial& material);
 

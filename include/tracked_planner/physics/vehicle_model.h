@@ -55,8 +55,6 @@ class VehicleModel {
   double flipperTarget(int index) const { return flippers_[index].target; }
   /// @brief A flipper's joint angle (rad, the convention of FlipperParams).
   double flipperAngle(int index) const;
-  /// @brief A flipper's joint rate (rad/s).
-  double flipperRate(int index) const;
   /// @brief Torque the servo and the joint stops applied about the flipper axis in the last
   /// step (N m).
   double flipperTorque(int index) const;
@@ -125,6 +123,7 @@ class VehicleModel {
   /// Call after buildChassisAndFrames().
   template <typename MassOf>
   void buildFlippers(MassOf mass_of) {
+    flippers_.reserve(params_.flipperCount());  // ODE points into their feedback structs
     for (int index = 0; index < params_.flipperCount(); ++index)
       addFlipper(index, mass_of(params_.flippers[index / 2]));
   }

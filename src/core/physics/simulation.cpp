@@ -184,13 +184,6 @@ void Simulation::setFlipperTargets(double front, double rear) {
     vehicle_model_->setFlipperTarget(f, f < 2 ? front : rear);
 }
 
-void Simulation::setFlipperTarget(int index, double angle) {
-  if (index < 0 || index >= vehicle_model_->flipperCount()) {
-    throw Error(Status::kInvalidInput, "no flipper " + std::to_string(index));
-  }
-  vehicle_model_->setFlipperTarget(index, angle);
-}
-
 std::vector<double> Simulation::flipperTargets() const {
   std::vector<double> out;
   for (int f = 0; f < vehicle_model_->flipperCount(); ++f)

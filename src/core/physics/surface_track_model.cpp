@@ -44,7 +44,7 @@ SurfaceTrackModel::SurfaceTrackModel(OdeWorld& world, OctreeTerrain& terrain,
     radii.push_back(p.pitchRadius());
   }
   for (int side = 0; side < 2; ++side)
-    addBelt(frame_[side], side, sideSign(side) * p.track_y, centres, radii);
+    addBelt(frame_[side], side, sideSign(side) * p.track_y, p.track.width, centres, radii);
   // A flipper body carries its belt's elements in its mass.
   const double belt_elements = p.flipper.element_count * p.flipper.element_mass;
   buildFlippers([belt_elements](const FlipperParams& f) { return f.mass + belt_elements; });
@@ -52,22 +52,20 @@ SurfaceTrackModel::SurfaceTrackModel(OdeWorld& world, OctreeTerrain& terrain,
   for (int index = 0; index < flipperCount(); ++index) {
     const FlipperParams& f = flipperParams(index);
     const Eigen::Vector3d o = flipperRest(index).translation();
-    addBelt(flipperBody(index), index % 2, 0.0,
+    addBelt(flipperBody(index), index % 2, 0.0, f.width,
             {Eigen::Vector2d(f.pivot_x - o.x(), f.pivot_z - o.z()),
              Eigen::Vector2d(f.tip_x - o.x(), f.tip_z - o.z())},
             {f.base_radius + half_plate, f.tip_radius + half_plate});
   }
 }
 
-void SurfaceTrackModel::addBelt(dBodyID body, int side, double y,
+void SurfaceTrackModel::addBelt(dBodyID body, int side, double y, double width,
                                 const std::vector<Eigen::Vector2d>& centres,
                                 const std::vector<double>& radii) {
   const VehicleParams& p = params_;
   Belt belt{body, side, TrackPath(centres, radii), {}};
   // Outer belt surface: pitch line plus half a plate plus the grousers.
   const double rim = 0.5 * p.track.element_thickness + p.track.grouser_height;
-  const bool flipper = body != frame_[side];
-  const double width = flipper ? p.flippers.front().width : p.track.width;
   const std::vector<int>& hull = belt.path.hull();
   const Eigen::Matrix3d cyl_rot =
       Eigen::AngleAxisd(M_PI / 2.0, Eigen::Vector3d::UnitX()).toRotationMatrix();

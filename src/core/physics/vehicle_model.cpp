@@ -128,11 +128,7 @@ void VehicleModel::addFlipper(int index, double mass) {
   dJointSetHingeParam(flipper.hinge, dParamFMax, params_.flipper.max_torque);
   dJointSetHingeParam(flipper.hinge, dParamVel, 0.0);
   flippers_.push_back(flipper);
-  // The feedback struct lives in the vector: attach it once the vector holds every flipper.
-  if (static_cast<int>(flippers_.size()) == params_.flipperCount()) {
-    for (Flipper& fl : flippers_)
-      dJointSetFeedback(fl.hinge, &fl.feedback);
-  }
+  dJointSetFeedback(flippers_.back().hinge, &flippers_.back().feedback);
 }
 
 Eigen::Isometry3d VehicleModel::flipperMotion(int index, double angle) const {
@@ -155,10 +151,6 @@ void VehicleModel::setFlipperTarget(int index, double angle) {
 
 double VehicleModel::flipperAngle(int index) const {
   return dJointGetHingeAngle(flippers_[index].hinge);
-}
-
-double VehicleModel::flipperRate(int index) const {
-  return dJointGetHingeAngleRate(flippers_[index].hinge);
 }
 
 double VehicleModel::flipperTorque(int index) const {
