@@ -32,6 +32,12 @@ struct PathPoint {
   double left = 0.0;                                       ///< m/s
   double right = 0.0;                                      ///< m/s
   double duration = 0.0;                                   ///< s the control is applied
+  /// Flipper servo targets commanded from this state, [fl, fr, rl, rr] (rad; the front pair
+  /// and the rear pair share one target unless flippers are controlled independently); the
+  /// last state repeats the targets the flippers hold. Empty for a robot without flippers.
+  std::vector<double> flipper_targets;
+  /// Flipper angles measured at this state, [fl, fr, rl, rr] (rad); empty without flippers.
+  std::vector<double> flippers;
 };
 
 /// @brief One simulated motion of the search tree, from its parent state to its own state.
