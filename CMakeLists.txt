@@ -155,11 +155,14 @@ if(CATKIN_ENABLE_TESTING)
   # The CLI is tested as users run it: a child process, its exit code and its streams.
   file(GLOB cli_test_srcs CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/test/cli/*.cpp)
   if(cli_test_srcs)
-    catkin_add_gtest(test_cli ${cli_test_srcs} WORKING_DIRECTORY ${TP_REPO_DIR})
+    # plan_json is also unit-tested in process, on hand-built plans.
+    catkin_add_gtest(test_cli ${cli_test_srcs} src/cli/plan_json.cpp
+      WORKING_DIRECTORY ${TP_REPO_DIR})
+    target_include_directories(test_cli PRIVATE src)
     target_compile_options(test_cli PRIVATE ${TP_WARNINGS})
     target_compile_definitions(test_cli PRIVATE TP_CLI_PATH="$<TARGET_FILE:tracked_planner_cli>"
       TP_SHARED_DATA_DIR="${TP_SHARED_DATA_DIR}")
-    target_link_libraries(test_cli nlohmann_json::nlohmann_json gtest_main)
+    target_link_libraries(test_cli tracked_planner_core nlohmann_json::nlohmann_json gtest_main)
     add_dependencies(test_cli tracked_planner_cli)
   endif()
 endif()

@@ -65,9 +65,33 @@ planning::PlannerSettings settingsFrom(const PlanArgs& a) {
   return s;
 }
 
+// The top of the first occupied cell below `p` within 2 m (the profile's terrain line), or
+// null over a hole.
+nlohmann::json groundBelow(const octomap::OcTree& tree, const Eigen::Vector3d& p) {
+  const double res = tree.getResolution();
+  for (double z = p.z(); z > p.z() - 2.0; z -= res) {
+    octomap::OcTreeKey key;
+    if (!tree.coordToKeyChecked(p.x(), p.y(), z, key)) return nullptr;
+    const octomap::OcTreeNode* node = tree.search(key);
+    if (node != nullptr && tree.isNodeOccupied(node)) return tree.keyToCoord(key[2]) + 0.5 * res;
+  }
+  return nullptr;
+}
+
 void writePng(const planning::PlanResult& result, planning::TrackedPlanner& planner,
               const std::string& png, const std::string& title) {
   nlohmann::json data = plotData(result);
+  // Terrain under the chassis along the dense trajectory, else along the planned states.
+  nlohmann::json ground = nlohmann::json::array();
+  if (!result.trajectory.empty()) {
+    for (const auto& pose : result.trajectory)
+      ground.push_back(groundBelow(*planner.map(), pose.translation()));
+    data["trajectory_ground"] = ground;
+  } else {
+    for (const auto& p : result.path)
+      ground.push_back(groundBelow(*planner.map(), p.pose.translation()));
+    data["states_ground"] = ground;
+  }
   const traversability::Heuristic h(planner.graph(), result.goal, result.settings.goal_radius);
   const auto& positions = h.graph().positions();
   nlohmann::json vertices = nlohmann::json::array();

@@ -14,23 +14,47 @@ nlohmann::json number(double v) {
 
 }  // namespace
 
-nlohmann::json toJson(const planning::PlanResult& r) {
-  nlohmann::json path = nlohmann::json::array();
-  for (const auto& p : r.path) {
+bool independentFlippers(const std::vector<planning::PathPoint>& path) {
+  for (const auto& p : path) {
+    const auto& f = p.flipper_targets;
+    if (f.size() == 4 && (f[0] != f[1] || f[2] != f[3])) return true;
+  }
+  return false;
+}
+
+nlohmann::json pathJson(const std::vector<planning::PathPoint>& path) {
+  const bool independent = independentFlippers(path);
+  nlohmann::json out = nlohmann::json::array();
+  for (const auto& p : path) {
     const Eigen::Quaterniond q(p.pose.rotation());
     const Eigen::Vector3d t = p.pose.translation();
-    path.push_back({{"t", p.t},
-                    {"x", t.x()},
-                    {"y", t.y()},
-                    {"z", t.z()},
-                    {"qx", q.x()},
-                    {"qy", q.y()},
-                    {"qz", q.z()},
-                    {"qw", q.w()},
-                    {"left", p.left},
-                    {"right", p.right},
-                    {"duration", p.duration}});
+    nlohmann::json e = {{"t", p.t},
+                        {"x", t.x()},
+                        {"y", t.y()},
+                        {"z", t.z()},
+                        {"qx", q.x()},
+                        {"qy", q.y()},
+                        {"qz", q.z()},
+                        {"qw", q.w()},
+                        {"left", p.left},
+                        {"right", p.right},
+                        {"duration", p.duration}};
+    const auto& f = p.flipper_targets;
+    if (f.size() == 4) {
+      // A pair shares one target unless controlled independently; then front and rear are
+      // the pairs' means and flipper_targets says what each flipper got.
+      e["front"] = 0.5 * (f[0] + f[1]);
+      e["rear"] = 0.5 * (f[2] + f[3]);
+      if (independent) e["flipper_targets"] = f;
+    }
+    if (p.flippers.size() == 4) e["flippers"] = p.flippers;
+    out.push_back(std::move(e));
   }
+  return out;
+}
+
+nlohmann::json toJson(const planning::PlanResult& r) {
+  const nlohmann::json path = pathJson(r.path);
   const auto& s = r.settings;
   return {{"status", toString(r.status)},
           {"message", r.message},
@@ -62,15 +86,22 @@ nlohmann::json toJson(const planning::PlanResult& r) {
             {"workers", s.workers}}}};
 }
 
+double noseUpPitch(const Eigen::Isometry3d& pose) {
+  const Eigen::Vector3d forward = pose.linear().col(0);
+  return std::atan2(forward.z(), std::hypot(forward.x(), forward.y()));
+}
+
 nlohmann::json plotData(const planning::PlanResult& r) {
   nlohmann::json motions = nlohmann::json::array();
   for (const auto& m : r.motions) {
     motions.push_back({m.from.x(), m.from.y(), m.from.z(), m.to.x(), m.to.y(), m.to.z()});
   }
   nlohmann::json trajectory = nlohmann::json::array();
+  nlohmann::json pitch = nlohmann::json::array();
   for (const auto& pose : r.trajectory) {
     const Eigen::Vector3d t = pose.translation();
     trajectory.push_back({t.x(), t.y(), t.z()});
+    pitch.push_back(noseUpPitch(pose));
   }
   nlohmann::json path = nlohmann::json::array();
   for (const auto& p : r.path) {
@@ -79,7 +110,10 @@ nlohmann::json plotData(const planning::PlanResult& r) {
   }
   return {{"motions", motions},
           {"trajectory", trajectory},
+          {"trajectory_pitch", pitch},
+          {"trajectory_dt", r.settings.propagation_step},
           {"path", path},
+          {"states", pathJson(r.path)},
           {"goal", {r.goal.x(), r.goal.y(), r.goal.z()}},
           {"radius", r.settings.goal_radius},
           {"status", toString(r.status)},
