@@ -46,12 +46,13 @@ find_package(benchmark QUIET)
 add_message_files(FILES Octomap.msg)
 add_service_files(FILES Plan.srv)
 add_action_files(FILES Plan.action)
-generate_messages(DEPENDENCIES std_msgs geometry_msgs nav_msgs actionlib_msgs)
+generate_messages(DEPENDENCIES std_msgs geometry_msgs nav_msgs sensor_msgs actionlib_msgs)
 
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES tracked_planner_core
-  CATKIN_DEPENDS roscpp message_runtime std_msgs geometry_msgs nav_msgs visualization_msgs)
+  CATKIN_DEPENDS roscpp message_runtime std_msgs geometry_msgs nav_msgs sensor_msgs
+    visualization_msgs)
 
 # Debian packages no Python bindings for several message packages: generate them with genpy
 # from the .msg files Debian does ship, so rosservice/rostopic work on our types.
@@ -96,9 +97,10 @@ target_link_libraries(tracked_planner_core INTERFACE ${TP_MODULES})
 file(GLOB TP_ROS_SOURCES CONFIGURE_DEPENDS src/ros/*.cpp)
 add_library(tracked_planner_ros ${TP_ROS_SOURCES})
 target_include_directories(tracked_planner_ros PUBLIC include ${CATKIN_DEVEL_PREFIX}/include)
-target_include_directories(tracked_planner_ros SYSTEM PUBLIC ${catkin_INCLUDE_DIRS})
+target_include_directories(tracked_planner_ros SYSTEM PUBLIC ${catkin_INCLUDE_DIRS}
+  ${urdfdom_INCLUDE_DIRS})
 target_compile_options(tracked_planner_ros PRIVATE ${TP_WARNINGS})
-target_link_libraries(tracked_planner_ros tracked_planner_core ${catkin_LIBRARIES})
+target_link_libraries(tracked_planner_ros tracked_planner_core ${catkin_LIBRARIES} ${urdfdom_LIBRARIES})
 add_dependencies(tracked_planner_ros ${PROJECT_NAME}_generate_messages_cpp)
 
 # ---------------------------------------------------------------------------------------------
@@ -136,7 +138,8 @@ if(CATKIN_ENABLE_TESTING)
     catkin_add_gtest(test_ros_messages ${ros_test_srcs})
     target_compile_options(test_ros_messages PRIVATE ${TP_WARNINGS})
     target_compile_definitions(test_ros_messages PRIVATE
-      TP_DEVEL_PYTHON_DIR="${CATKIN_DEVEL_PREFIX}/${CATKIN_GLOBAL_PYTHON_DESTINATION}")
+      TP_DEVEL_PYTHON_DIR="${CATKIN_DEVEL_PREFIX}/${CATKIN_GLOBAL_PYTHON_DESTINATION}"
+      TP_SOURCE_DIR="${TP_REPO_DIR}")
     target_link_libraries(test_ros_messages tracked_planner_ros gtest_main)
     add_dependencies(test_ros_messages tp_python_msg_bindings ${PROJECT_NAME}_generate_messages)
   endif()

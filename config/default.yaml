@@ -14,6 +14,8 @@ max_map_columns: 67108864    # x/y cells of the occupied bounding box (e.g. 400 
 max_marker_motions: 50000    # expanded motions drawn (evenly subsampled beyond)
 max_marker_vertices: 200000  # traversability vertices drawn (evenly subsampled beyond)
 condition_map: true          # received maps are conditioned as sensor maps (docs/architecture.md, Map input)
+playback_rate: 1.0           # the planned motion on ~planned_joint_states and ~planned_robot after each plan (1: real time, 0: none)
+playback_step: 0.1           # s of plan time between played-back samples
 use_goal_heading: false      # true: reach the goal pose's heading too (planner goal_yaw_tolerance_deg); an all-zero quaternion still means any heading
 # Core settings files (defaults of every request).
 robot_config: $(find tracked_planner)/config/robot.yaml

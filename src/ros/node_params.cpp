@@ -93,6 +93,9 @@ PlannerNodeParams loadPlannerNodeParams(const ros::NodeHandle& pnh) {
   p.max_marker_vertices = readCount(pnh, "max_marker_vertices", p.max_marker_vertices);
   read(pnh, "use_goal_heading", p.use_goal_heading, "a bool");
   read(pnh, "condition_map", p.condition_map, "a bool");
+  p.playback_rate = readNonNegative(pnh, "playback_rate", p.playback_rate);
+  p.playback_step = readNonNegative(pnh, "playback_step", p.playback_step);
+  if (p.playback_step <= 0.0) bad(pnh, "playback_step", "must be > 0");
   p.robot = loadFile(pnh, "robot_config",
                      [](const std::string& f) { return physics::loadRobotConfig(f); });
   p.traversability = loadFile(pnh, "traversability_config", [](const std::string& f) {

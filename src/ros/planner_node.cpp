@@ -69,16 +69,23 @@ PlanQuery queryOf(const geometry_msgs::PoseStamped& start, const geometry_msgs::
 
 // The service response and the action result have the same fields.
 template <class Response>
-void fill(const planning::PlanResult& r, const std::string& frame, Response& res) {
+void fill(const planning::PlanResult& r, const std::string& frame, const RobotJoints& joints,
+          Response& res) {
   res.status = toString(r.status);
   res.message = r.message;
-  res.path = pathMessage(r, frame, ros::Time::now());
+  const ros::Time start = ros::Time::now();
+  res.path = pathMessage(r, frame, start);
   for (const auto& p : r.path) {
     if (p.duration <= 0.0) continue;  // the last state carries no control
     res.left.push_back(p.left);
     res.right.push_back(p.right);
     res.durations.push_back(p.duration);
   }
+  FlipperCommands flippers = flipperCommands(r, joints, start);
+  res.front = std::move(flippers.front);
+  res.rear = std::move(flippers.rear);
+  res.flipper_targets = std::move(flippers.targets);
+  res.flipper_states = std::move(flippers.states);
   res.planning_time = r.planning_time_s;
   res.propagations = r.propagations;
   res.tree_states = r.tree_states;
@@ -120,6 +127,30 @@ PlannerNode::PlannerNode(ros::NodeHandle nh, ros::NodeHandle pnh)
       [this](const tracked_planner::PlanGoalConstPtr& goal) { onPlanAction(goal); }, false);
   action_server_->registerPreemptCallback([this] { action_cancel_ = true; });
   action_server_->start();
+  // The planned robot is drawn from the URDF rviz shows (robot_description, as
+  // robot_state_publisher reads it); without one only the joint states play back.
+  const bool has_flippers = !params_.robot.vehicle.flippers.empty();
+  std::string urdf;
+  std::unique_ptr<RobotVisuals> visuals;
+  if (nh_.getParam("robot_description", urdf)) {
+    try {
+      joints_ = robotJointsFromUrdf(urdf);
+      visuals = std::make_unique<RobotVisuals>(urdf);
+    } catch (const Error& e) {
+      ROS_WARN("tracked_planner: %s; planned motion without robot markers", e.what());
+      joints_ = defaultRobotJoints(has_flippers);
+    }
+    if (joints_.flippers.empty() == has_flippers) {
+      ROS_WARN(
+          "tracked_planner: robot_description has %zu flipper joints but robot_config %s "
+          "flippers",
+          joints_.flippers.size(), has_flippers ? "has" : "has no");
+    }
+  } else {
+    joints_ = defaultRobotJoints(has_flippers);
+  }
+  playback_ = std::make_unique<MotionPlayback>(pnh_, joints_, std::move(visuals), params_.map_frame,
+                                               params_.playback_rate);
   ROS_INFO("tracked_planner: waiting for maps on %s (frame %s, robot %s)",
            map_sub_.getTopic().c_str(), params_.map_frame.c_str(), params_.robot_frame.c_str());
 }
@@ -132,6 +163,7 @@ std::shared_ptr<planning::TrackedPlanner> PlannerNode::currentPlanner() {
 void PlannerNode::shutdown() {
   shutdown_ = true;
   action_cancel_ = true;
+  playback_->stop();
 }
 
 void PlannerNode::onMap(const tracked_planner::Octomap::ConstPtr& msg) {
@@ -310,6 +342,7 @@ void PlannerNode::publish(const planning::PlanResult& result, planning::TrackedP
   if (robot_path_pub_.getNumSubscribers() > 0) {
     robot_path_pub_.publish(robotPathMarkers(result, planner.robot().vehicle, params_.map_frame));
   }
+  if (!shutdown_) playback_->play(sampleMotion(result, params_.playback_step));
 }
 
 void PlannerNode::onGoal(const geometry_msgs::PoseStamped::ConstPtr& msg) {
@@ -327,7 +360,7 @@ bool PlannerNode::onPlanService(tracked_planner::Plan::Request& req,
                                 tracked_planner::Plan::Response& res) {
   const auto result = plan(queryOf(req.start, req.goal, req.goal_radius, req.planner,
                                    req.controls_per_step, req.time_limit, req.seed));
-  fill(result, params_.map_frame, res);
+  fill(result, params_.map_frame, joints_, res);
   return true;  // failures are in res.status: the call itself succeeded
 }
 
@@ -345,7 +378,7 @@ void PlannerNode::onPlanAction(const tracked_planner::PlanGoalConstPtr& goal) {
                                    goal->controls_per_step, goal->time_limit, goal->seed),
                            &action_cancel_, progress);
   tracked_planner::PlanResult res;
-  fill(result, params_.map_frame, res);
+  fill(result, params_.map_frame, joints_, res);
   if (action_server_->isPreemptRequested() || action_cancel_) {
     action_server_->setPreempted(res, result.message);
   } else if (result.status == Status::kExactSolution) {

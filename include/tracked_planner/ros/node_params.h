@@ -26,7 +26,11 @@ struct PlannerNodeParams {
   bool use_goal_heading = false;
   /// Condition every received map as sensor maps are (terrain::conditionMap); false: as sent.
   bool condition_map = true;
-  physics::RobotConfig robot;                             ///< from `robot_config`
+  /// Speed of the planned motion's playback on ~planned_joint_states / ~planned_robot
+  /// (1: real time); 0 plays nothing.
+  double playback_rate = 1.0;
+  double playback_step = 0.1;  ///< s of plan time between played-back samples (> 0)
+  physics::RobotConfig robot;  ///< from `robot_config`
   traversability::TraversabilitySettings traversability;  ///< from `traversability_config`
   planning::PlannerSettings planner;  ///< `planner_config`, then the per-key overrides
 };

@@ -16,7 +16,9 @@
 #include "tracked_planner/Plan.h"
 #include "tracked_planner/PlanAction.h"
 #include "tracked_planner/planning/tracked_planner.h"
+#include "tracked_planner/ros/motion_playback.h"
 #include "tracked_planner/ros/node_params.h"
+#include "tracked_planner/ros/planned_motion.h"
 
 namespace tracked_planner::ros_layer {
 
@@ -90,6 +92,8 @@ class PlannerNode {
   ros::Publisher robot_path_pub_;
   std::unique_ptr<actionlib::SimpleActionServer<tracked_planner::PlanAction>> action_server_;
   std::atomic<bool> action_cancel_{false};
+  RobotJoints joints_;  // from robot_description, else the shipped URDF's names
+  std::unique_ptr<MotionPlayback> playback_;  // last: its thread stops before the rest goes
 };
 
 }  // namespace tracked_planner::ros_layer
