@@ -19,6 +19,17 @@ track:
   tensioner_stiffness: 5.0e4 # tensioner spring (N/m)
   tensioner_damping: 500.0   # tensioner damping (N s/m)
 
+# What the terrain graph plans with (mirrors RobotLimits): the limits the graph was tuned with,
+# set here in full (its URDF's outer extent is 0.73 x 0.58 m, 0.39 m high).
+limits:
+  max_step: 0.2              # highest step between neighbouring surface points
+  max_slope_deg: 35.0        # steepest smooth terrain (normal tilt)
+  max_stairs_slope_deg: 28.0 # steepest flight: 0.12 / 0.30 m stairs (fits <= 24 deg) yes,
+                             # 0.17 / 0.28 m (fits 29-36 deg) no
+  min_clearance: 0.5         # free height the body needs above the contact surface
+  footprint_length: 0.6
+  footprint_width: 0.5       # half of it is the hard obstacle inflation
+
 world:
   step: 0.01                 # fixed step (s)
   iterations: 40             # QuickStep iterations (chain model)

@@ -1,13 +1,11 @@
 # Terrain heuristic (traversability graph, cost-to-go, lookup).
-# Mirrors tracked_planner::traversability::TraversabilitySettings; every key is optional,
-# unknown keys and out-of-range values are rejected. Lengths in metres, angles in degrees.
+# Mirrors tracked_planner::traversability::TraversabilitySettings but for its robot limits;
+# every key is optional, unknown keys and out-of-range values are rejected. Lengths in metres,
+# angles in degrees.
 traversability:
-  # Robot limits (hard): a 0.6 x 0.5 m tracked rescue UGV.
-  max_slope_deg: 35.0        # steepest drivable terrain (normal tilt)
-  max_step: 0.2              # highest step between neighbouring surface points
-  min_clearance: 0.5         # free height the body needs above the contact surface
-  footprint_length: 0.6
-  footprint_width: 0.5       # half of it is the hard obstacle inflation
+  # The robot limits (max_slope_deg, max_stairs_slope_deg, max_step, min_clearance,
+  # footprint_length, footprint_width) are the robot's: `limits:` in the robot YAML and its
+  # URDF. Setting one here is an error.
   min_support: 0.5           # fraction of the footprint disc that must carry surface
   min_obstacle_voxels: 2     # voxels in the body band that block (1 voxel: scan noise)
 
@@ -16,7 +14,7 @@ traversability:
   preferred_clearance: 0.8   # clearance cost vanishes above this
 
   # Normals (PCL plane fit) and classification.
-  normal_radius: 0.4         # about the footprint's circumscribed radius (0.39 m)
+  normal_radius: 0.4         # about the flipper-less footprint's circumscribed radius (0.39 m)
   min_normal_neighbours: 4
   flat_slope_deg: 10.0
   step_edge_height: 0.08     # raised to 1.5 voxels on coarse maps

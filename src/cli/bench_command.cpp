@@ -320,9 +320,12 @@ void runBench(const BenchArgs& a, const std::string& command) {
   }
   if (a.map_repeats < 0) throw Error(Status::kInvalidInput, "--map-repeats must be >= 0");
   const std::vector<Cell> cells = matrixCells(a);
-  const BenchConfig config{physics::loadRobotConfig(a.robot_config),
-                           planning::loadPlannerSettings(a.planner_config),
-                           traversability::loadTraversabilitySettings(a.traversability_config)};
+  physics::RobotConfig robot = physics::loadRobotConfig(a.robot_config);
+  // The graph's robot limits are the robot's (one description).
+  traversability::TraversabilitySettings graph_settings = traversability::withRobotLimits(
+      traversability::loadTraversabilitySettings(a.traversability_config), robot.limits);
+  const BenchConfig config{std::move(robot), planning::loadPlannerSettings(a.planner_config),
+                           std::move(graph_settings)};
   std::vector<std::string> names =
       a.scenarios == "all" ? allBenchScenarios(a.real_scan) : split(a.scenarios);
   std::vector<std::string> known = planning::scenarioNames();

@@ -13,6 +13,7 @@
 #include "cli/cli_parsing.h"
 #include "cli/commands.h"
 #include "tracked_planner/common/status.h"
+#include "tracked_planner/physics/robot_config.h"
 #include "tracked_planner/terrain/builtin_worlds.h"
 #include "tracked_planner/terrain/map_loader.h"
 #include "tracked_planner/traversability/heuristic.h"
@@ -31,6 +32,7 @@ struct HeuristicArgs {
   std::string png;
   std::string csv;
   std::string config;
+  std::string robot_config = configPath("robot.yaml");
   double goal_radius = 0.3;
   double resolution = 0.05;
   bool json = false;
@@ -148,9 +150,11 @@ void runHeuristic(const HeuristicArgs& args) {
   } else {
     throw Error(Status::kInvalidInput, "--goal is required for map files");
   }
-  const traversability::TraversabilitySettings settings =
+  // The robot limits are the robot's; the heuristic file tunes the rest.
+  const traversability::TraversabilitySettings settings = traversability::withRobotLimits(
       args.config.empty() ? traversability::TraversabilitySettings{}
-                          : traversability::loadTraversabilitySettings(args.config);
+                          : traversability::loadTraversabilitySettings(args.config),
+      physics::loadRobotConfig(args.robot_config).limits);
 
   const Heuristic h(traversability::TraversabilityGraph::build(*tree, settings), goal, goal_radius);
   const auto& g = h.graph();
@@ -249,6 +253,9 @@ void registerHeuristicCommand(CLI::App& app) {
                   "voxel size in m for clouds, meshes and builtin worlds")
       ->capture_default_str();
   cmd->add_option("--config", args->config, "traversability YAML (config/traversability.yaml)");
+  cmd->add_option("--robot-config", args->robot_config,
+                  "robot YAML: the graph's footprint, clearance, max step and slopes")
+      ->capture_default_str();
   cmd->add_option("--png", args->png,
                   "write a top view coloured by cost-to-go (and a side view for multi-level maps)");
   cmd->add_option("--csv", args->csv, "write every vertex with its attributes and label as CSV");

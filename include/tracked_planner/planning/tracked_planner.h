@@ -19,7 +19,8 @@ namespace tracked_planner::planning {
 /// come back as a typed PlanResult::status with a message.
 class TrackedPlanner {
  public:
-  /// @brief A planner for `map` with the given robot and heuristic settings.
+  /// @brief A planner for `map` with the given robot and heuristic settings; the graph's robot
+  /// limits are the robot's (`robot.limits` replaces those in `traversability`).
   TrackedPlanner(std::shared_ptr<const octomap::OcTree> map, physics::RobotConfig robot,
                  traversability::TraversabilitySettings traversability = {});
 

@@ -2,6 +2,8 @@
 
 #include <string>
 
+#include "tracked_planner/common/robot_limits.h"
+
 namespace YAML {
 class Node;
 }
@@ -10,20 +12,23 @@ namespace tracked_planner::traversability {
 
 /// @brief Parameters of the terrain heuristic; `config/traversability.yaml` mirrors them.
 ///
-/// Lengths are in metres, angles in degrees. The robot limits live here until a shared robot
-/// description exists; the defaults describe a rescue UGV (0.6 x 0.5 m tracked base).
+/// Lengths are in metres, angles in degrees. The robot limits (the first block) are the robot's:
+/// they come from the robot config (RobotLimits, via withRobotLimits()) and are not keys of
+/// the YAML; their in-class defaults are RobotLimits' (the flipper-less robot).
 struct TraversabilitySettings {
-  // --- Robot limits (hard) ---
-  /// @brief Steepest terrain the robot may drive on (normal tilt), degrees.
-  double max_slope_deg = 35.0;
+  // --- Robot limits (hard), from RobotLimits ---
+  /// @brief Steepest smooth terrain the robot may drive on (normal tilt), degrees.
+  double max_slope_deg = RobotLimits{}.max_slope_deg;
+  /// @brief Steepest stepped terrain (tilted, with step edges near: stairs), degrees.
+  double max_stairs_slope_deg = RobotLimits{}.max_stairs_slope_deg;
   /// @brief Highest step the tracks can climb (or descend) between neighbouring points.
-  double max_step = 0.2;
+  double max_step = RobotLimits{}.max_step;
   /// @brief Free height the body needs above the contact surface.
-  double min_clearance = 0.5;
+  double min_clearance = RobotLimits{}.min_clearance;
   /// @brief Footprint length (along the tracks).
-  double footprint_length = 0.6;
+  double footprint_length = RobotLimits{}.footprint_length;
   /// @brief Footprint width (across the tracks); half of it is the hard obstacle inflation.
-  double footprint_width = 0.5;
+  double footprint_width = RobotLimits{}.footprint_width;
 
   /// @brief Fraction of the columns within half the footprint width that must hold surface
   /// near the local plane (within max_step) for the robot to stand; rejects pole and wall tops.
@@ -87,8 +92,15 @@ struct TraversabilitySettings {
 /// @brief Throws Error(kInvalidInput) naming the first bad value.
 void validate(const TraversabilitySettings& settings);
 
+/// @brief `settings` with the robot limits replaced by `limits` (validated).
+TraversabilitySettings withRobotLimits(TraversabilitySettings settings, const RobotLimits& limits);
+
+/// @brief The robot limits `settings` hold.
+RobotLimits robotLimits(const TraversabilitySettings& settings);
+
 /// @brief Reads settings from a YAML node (missing keys keep their defaults, unknown keys are
-/// rejected) and validates them; throws Error(kInvalidInput).
+/// rejected, and so is a robot limit: those belong to the robot YAML) and validates them;
+/// throws Error(kInvalidInput). The robot limits keep their defaults until withRobotLimits().
 TraversabilitySettings traversabilitySettingsFromYaml(const YAML::Node& node);
 
 /// @brief Loads and validates a YAML file (top level or under a `traversability:` key);

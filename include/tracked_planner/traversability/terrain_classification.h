@@ -13,7 +13,7 @@ namespace tracked_planner::traversability {
 /// @brief Terrain class of a surface point; the numeric values are stable (markers, PNG).
 enum class TerrainClass : uint8_t {
   kFlat = 0,      ///< Normal tilt below flat_slope_deg.
-  kSlope = 1,     ///< Tilted, but within max_slope_deg.
+  kSlope = 1,     ///< Tilted, but within max_slope_deg (max_stairs_slope_deg when stepped).
   kStepEdge = 2,  ///< A climbable height jump next to the point.
   kObstacle = 3,  ///< Not traversable: too steep, body collision, too little support or no plane.
 };
@@ -47,7 +47,9 @@ struct TerrainAttributes {
 /// Body collision: occupied voxels within half the footprint width (horizontally) whose height
 /// above the local plane is between max_step and min_clearance make the point an obstacle;
 /// between that and the circumscribed radius they add a proximity cost. Measuring heights from
-/// the fitted plane keeps ramps and stairs free while walls and tall steps block.
+/// the fitted plane keeps ramps and stairs free while walls and tall steps block. Stepped
+/// terrain (a step edge within half the footprint width) tilted past max_stairs_slope_deg
+/// blocks: a flight the robot cannot climb, where a ramp of that tilt would be drivable.
 TerrainAttributes classifyTerrain(const Surface& surface, const SurfaceNormals& normals,
                                   const OccupancyColumns& columns,
                                   const TraversabilitySettings& settings);

@@ -1,7 +1,9 @@
 #include "tracked_planner/physics/robot_config.h"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <optional>
 
 #include <urdf_parser/urdf_parser.h>
 #include <yaml-cpp/yaml.h>
@@ -110,10 +112,35 @@ const YamlFields<FlipperDrive>& flipperFields() {
   return table;
 }
 
+// `limits:` as written: the geometric ones only when given (they override the URDF's).
+struct LimitsYaml {
+  RobotLimits capabilities;
+  std::optional<double> footprint_length, footprint_width, min_clearance;
+};
+
+const YamlFields<LimitsYaml>& limitsFields() {
+  using L = LimitsYaml;
+  static const YamlFields<L> table = [] {
+    YamlFields<L> f;
+    f.add("max_step", [](const YAML::Node& v, L& l) { l.capabilities.max_step = v.as<double>(); });
+    f.add("max_slope_deg",
+          [](const YAML::Node& v, L& l) { l.capabilities.max_slope_deg = v.as<double>(); });
+    f.add("max_stairs_slope_deg",
+          [](const YAML::Node& v, L& l) { l.capabilities.max_stairs_slope_deg = v.as<double>(); });
+    f.add("footprint_length",
+          [](const YAML::Node& v, L& l) { l.footprint_length = v.as<double>(); });
+    f.add("footprint_width", [](const YAML::Node& v, L& l) { l.footprint_width = v.as<double>(); });
+    f.add("min_clearance", [](const YAML::Node& v, L& l) { l.min_clearance = v.as<double>(); });
+    return f;
+  }();
+  return table;
+}
+
 // The file's top level: the URDF it names and the sections.
 struct RobotYaml {
   std::string urdf;
   RobotConfig config;
+  LimitsYaml limits;
 };
 
 const YamlFields<RobotYaml>& robotFields() {
@@ -124,6 +151,7 @@ const YamlFields<RobotYaml>& robotFields() {
     f.addSection("track", trackFields(), [](R& r) { return &r.config.vehicle.track; });
     f.addSection("flippers", flipperFields(), [](R& r) { return &r.config.vehicle.flipper; });
     f.addSection("world", worldFields(), [](R& r) { return &r.config.world; });
+    f.addSection("limits", limitsFields(), [](R& r) { return &r.limits; });
     return f;
   }();
   return table;
@@ -302,6 +330,36 @@ void applyUrdf(const std::string& urdf_path, VehicleParams* vehicle) {
   applyUrdfFlippers(*model, urdf_path, vehicle);
 }
 
+RobotLimits geometryLimits(const VehicleParams& v, RobotLimits capabilities) {
+  // Outer belt surface: wheel radius plus plate and grouser.
+  const double belt = v.track.element_thickness + v.track.grouser_height;
+  double x_min = -0.5 * v.chassis_length, x_max = 0.5 * v.chassis_length;
+  double y_max = std::max(0.5 * v.chassis_width, v.track_y + 0.5 * v.track.width);
+  double z_max = v.chassis_z + 0.5 * v.chassis_height;
+  auto cover = [&](double x, double z, double r) {
+    x_min = std::min(x_min, x - r);
+    x_max = std::max(x_max, x + r);
+    z_max = std::max(z_max, z + r);
+  };
+  for (const WheelParams& w : v.wheels)
+    cover(w.x, w.z, w.radius + belt);
+  for (const FlipperParams& f : v.flippers) {
+    const double a = f.end == FlipperEnd::kFront ? v.flipper.default_front : v.flipper.default_rear;
+    const double d = f.direction();
+    const double dx = f.tip_x - f.pivot_x, dz = f.tip_z - f.pivot_z;
+    // A positive angle raises the tip: the tip turns about the axle towards +z.
+    const double tx = dx * std::cos(a) - d * dz * std::sin(a);
+    const double tz = d * dx * std::sin(a) + dz * std::cos(a);
+    cover(f.pivot_x, f.pivot_z, f.base_radius + belt);
+    cover(f.pivot_x + tx, f.pivot_z + tz, f.tip_radius + belt);
+    y_max = std::max(y_max, std::abs(f.y) + 0.5 * f.width);
+  }
+  capabilities.footprint_length = x_max - x_min;
+  capabilities.footprint_width = 2.0 * y_max;
+  capabilities.min_clearance = z_max + v.groundOffset();
+  return capabilities;
+}
+
 RobotConfig loadRobotConfig(const std::string& yaml_path, const std::string& urdf_path) {
   RobotYaml file;
   robotFields().read(loadYamlFile(yaml_path), "", yaml_path, &file);
@@ -313,6 +371,11 @@ RobotConfig loadRobotConfig(const std::string& yaml_path, const std::string& urd
   if (!urdf.empty()) applyUrdf(urdf, &cfg.vehicle);
   validate(cfg.vehicle);
   validate(cfg.world);
+  cfg.limits = geometryLimits(cfg.vehicle, file.limits.capabilities);
+  if (file.limits.footprint_length) cfg.limits.footprint_length = *file.limits.footprint_length;
+  if (file.limits.footprint_width) cfg.limits.footprint_width = *file.limits.footprint_width;
+  if (file.limits.min_clearance) cfg.limits.min_clearance = *file.limits.min_clearance;
+  validate(cfg.limits, yaml_path.c_str());
   return cfg;
 }
 

@@ -301,7 +301,9 @@ void collectResult(const Problem& p, ob::PlannerStatus status, StopReason stop_r
 TrackedPlanner::TrackedPlanner(std::shared_ptr<const octomap::OcTree> map,
                                physics::RobotConfig robot,
                                traversability::TraversabilitySettings traversability)
-    : map_(std::move(map)), robot_(std::move(robot)), traversability_(std::move(traversability)) {
+    : map_(std::move(map)),
+      robot_(std::move(robot)),
+      traversability_(traversability::withRobotLimits(std::move(traversability), robot_.limits)) {
   if (!map_) throw Error(Status::kInvalidInput, "no map");
 }
 

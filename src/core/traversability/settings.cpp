@@ -16,11 +16,6 @@ const YamlFields<TraversabilitySettings>& fields() {
   using S = TraversabilitySettings;
   static const YamlFields<S> table = [] {
     YamlFields<S> f;
-    f.add("max_slope_deg", &S::max_slope_deg, 1.0, 89.0);
-    f.add("max_step", &S::max_step, 0.0, 5.0);
-    f.add("min_clearance", &S::min_clearance, 0.01, 10.0);
-    f.add("footprint_length", &S::footprint_length, 0.01, 20.0);
-    f.add("footprint_width", &S::footprint_width, 0.01, 20.0);
     f.add("min_support", &S::min_support, 0.0, 1.0);
     f.add("preferred_clearance", &S::preferred_clearance, 0.01, 20.0);
     f.add("normal_radius", &S::normal_radius, 0.01, 5.0);
@@ -50,9 +45,25 @@ const YamlFields<TraversabilitySettings>& fields() {
   throw Error(Status::kInvalidInput, std::string(kOrigin) + ": " + message);
 }
 
+// The robot limits are the robot's (one description: URDF + robot YAML); a heuristic file that
+// still sets one is refused with where it belongs rather than silently overridden.
+void rejectRobotLimits(const YAML::Node& node, const std::string& section,
+                       const std::string& origin) {
+  if (!node.IsMap()) return;  // the table reports it
+  for (const char* key : {"max_slope_deg", "max_stairs_slope_deg", "max_step", "min_clearance",
+                          "footprint_length", "footprint_width"}) {
+    if (node[key]) {
+      throw Error(Status::kInvalidInput, origin + ": " + qualifiedKey(section, key) +
+                                             " is a robot limit: set limits." + key +
+                                             " in the robot YAML (config/robot.yaml) instead");
+    }
+  }
+}
+
 TraversabilitySettings fromYaml(const YAML::Node& node, const std::string& section,
                                 const std::string& origin) {
   TraversabilitySettings s;
+  rejectRobotLimits(node, section, origin);
   fields().read(node, section, origin, &s);
   validate(s);
   return s;
@@ -61,6 +72,7 @@ TraversabilitySettings fromYaml(const YAML::Node& node, const std::string& secti
 }  // namespace
 
 void validate(const TraversabilitySettings& s) {
+  validate(robotLimits(s), kOrigin);
   fields().checkRanges(s, std::string(kOrigin) + ": ");
   if (s.min_obstacle_voxels < 1 || s.min_obstacle_voxels > 1000) {
     fail("min_obstacle_voxels must be in [1, 1000]");
@@ -72,12 +84,29 @@ void validate(const TraversabilitySettings& s) {
   if (s.preferred_clearance < s.min_clearance) {
     fail("preferred_clearance must not be below min_clearance");
   }
-  // Two floors in one column are at least min_clearance apart; a larger step would let an
-  // edge jump between floors.
-  if (s.max_step >= s.min_clearance) fail("max_step must be below min_clearance");
-  if (s.footprint_width > s.footprint_length) {
-    fail("footprint_width must not exceed footprint_length (width is across the tracks)");
-  }
+}
+
+TraversabilitySettings withRobotLimits(TraversabilitySettings s, const RobotLimits& limits) {
+  validate(limits);
+  s.max_slope_deg = limits.max_slope_deg;
+  s.max_stairs_slope_deg = limits.max_stairs_slope_deg;
+  s.max_step = limits.max_step;
+  s.min_clearance = limits.min_clearance;
+  s.footprint_length = limits.footprint_length;
+  s.footprint_width = limits.footprint_width;
+  validate(s);
+  return s;
+}
+
+RobotLimits robotLimits(const TraversabilitySettings& s) {
+  RobotLimits l;
+  l.max_slope_deg = s.max_slope_deg;
+  l.max_stairs_slope_deg = s.max_stairs_slope_deg;
+  l.max_step = s.max_step;
+  l.min_clearance = s.min_clearance;
+  l.footprint_length = s.footprint_length;
+  l.footprint_width = s.footprint_width;
+  return l;
 }
 
 TraversabilitySettings traversabilitySettingsFromYaml(const YAML::Node& node) {

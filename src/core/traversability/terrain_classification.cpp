@@ -47,6 +47,42 @@ std::vector<float> maxTopsAround(const OccupancyColumns& columns, int half) {
   return top;
 }
 
+// Stepped terrain steeper than max_stairs_slope_deg blocks: a point tilted past it with a step
+// edge (on its level) within half the footprint width lies on a flight the robot cannot climb,
+// though a smooth ramp of that tilt would be drivable. A no-op when the two limits agree.
+void blockSteepStairs(const Surface& surface, const OccupancyColumns& columns,
+                      const TraversabilitySettings& settings, double step_edge,
+                      TerrainAttributes* a) {
+  if (settings.max_stairs_slope_deg >= settings.max_slope_deg) return;
+  const double res = columns.resolution();
+  const int ny = columns.sizeY();
+  const auto offsets = columnOffsetsWithin(0.5 * settings.footprint_width, res);
+  std::vector<size_t> blocked;
+  for (size_t i = 0; i < surface.size(); ++i) {
+    if (!a->traversable(i) || a->slope_deg[i] <= settings.max_stairs_slope_deg) continue;
+    const int cx = static_cast<int>(surface.column[i] / ny);
+    const int cy = static_cast<int>(surface.column[i] % ny);
+    const double z = surface.points[i].z();
+    bool stepped = false;
+    for (size_t k = 0; k < offsets.size() && !stepped; ++k) {
+      if (!columns.contains(cx + offsets[k].dx, cy + offsets[k].dy)) continue;
+      const size_t col = columns.index(cx + offsets[k].dx, cy + offsets[k].dy);
+      for (uint32_t j = surface.column_begin[col]; j < surface.column_begin[col + 1]; ++j) {
+        if (std::abs(surface.points[j].z() - z) <= settings.max_step + res &&
+            a->step_height[j] > step_edge) {
+          stepped = true;
+          break;
+        }
+      }
+    }
+    if (stepped) blocked.push_back(i);
+  }
+  for (size_t i : blocked) {  // after the scan: blocking must not hide other points' edges
+    a->classes[i] = TerrainClass::kObstacle;
+    a->cost[i] = std::numeric_limits<float>::infinity();
+  }
+}
+
 }  // namespace
 
 const char* toString(TerrainClass c) {
@@ -194,6 +230,7 @@ TerrainAttributes classifyTerrain(const Surface& surface, const SurfaceNormals& 
         settings.roughness_weight * rough_term + settings.step_weight * step_term +
         settings.clearance_weight * clearance_term + settings.proximity_weight * proximity_term);
   }
+  blockSteepStairs(surface, columns, settings, step_edge, &a);
   return a;
 }
 

@@ -13,10 +13,12 @@ inline physics::RobotConfig shippedRobot() {
   return physics::loadRobotConfig(std::string(TP_SOURCE_DIR) + "/config/robot.yaml");
 }
 
-/// @brief The heuristic settings shipped in config/.
+/// @brief The heuristic settings shipped in config/ with the shipped robot's limits.
 inline traversability::TraversabilitySettings shippedTraversability() {
-  return traversability::loadTraversabilitySettings(std::string(TP_SOURCE_DIR) +
-                                                    "/config/traversability.yaml");
+  return traversability::withRobotLimits(
+      traversability::loadTraversabilitySettings(std::string(TP_SOURCE_DIR) +
+                                                 "/config/traversability.yaml"),
+      shippedRobot().limits);
 }
 
 /// @brief The planner settings shipped in config/.

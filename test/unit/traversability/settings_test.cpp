@@ -20,9 +20,6 @@ TEST(TraversabilitySettings, ConfigFileMatchesDefaults) {
   const auto s =
       loadTraversabilitySettings(std::string(TP_SOURCE_DIR) + "/config/traversability.yaml");
   const TraversabilitySettings d;
-  EXPECT_EQ(s.max_slope_deg, d.max_slope_deg);
-  EXPECT_EQ(s.max_step, d.max_step);
-  EXPECT_EQ(s.min_clearance, d.min_clearance);
   EXPECT_EQ(s.normal_radius, d.normal_radius);
   EXPECT_EQ(s.unknown_is_free, d.unknown_is_free);
   EXPECT_EQ(s.edge_radius_voxels, d.edge_radius_voxels);
@@ -36,16 +33,17 @@ TEST(TraversabilitySettings, YamlOverridesAndRejects) {
   auto parse = [](const std::string& text) {
     return traversabilitySettingsFromYaml(YAML::Load(text));
   };
-  const auto s = parse("max_step: 0.1\nunknown_is_free: false\nmin_normal_neighbours: 6");
-  EXPECT_EQ(s.max_step, 0.1);
+  const auto s = parse("max_gap: 0.3\nunknown_is_free: false\nmin_normal_neighbours: 6");
+  EXPECT_EQ(s.max_gap, 0.3);
   EXPECT_FALSE(s.unknown_is_free);
   EXPECT_EQ(s.min_normal_neighbours, 6);
-  EXPECT_THROW(parse("max_step: -1"), Error);
-  EXPECT_THROW(parse("max_step: .nan"), Error);
-  EXPECT_THROW(parse("max_slope_deg: 95"), Error);
+  EXPECT_THROW(parse("max_gap: -1"), Error);
+  EXPECT_THROW(parse("max_gap: .nan"), Error);
+  EXPECT_THROW(parse("flat_slope_deg: 95"), Error);
   EXPECT_THROW(parse("no_such_key: 1"), Error);
-  EXPECT_THROW(parse("max_step: abc"), Error);
-  EXPECT_THROW(parse("max_step: 0.6"), Error);  // not below min_clearance
+  EXPECT_THROW(parse("max_gap: abc"), Error);
+  EXPECT_THROW(parse("preferred_clearance: 0.3"), Error);  // below min_clearance
+  EXPECT_THROW(parse("max_step: 0.1"), Error);             // a robot limit
   EXPECT_THROW(parse("[1, 2]"), Error);
   try {
     parse("normal_radius: 0");
