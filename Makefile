@@ -36,7 +36,7 @@ all: build
 
 help:
 	@echo "tracked_planner: make TARGET (targets that build install missing packages first)"
-	@echo "  demo             build and plan across builtin:rescue -> demo_out/"
+	@echo "  demo             build and plan up builtin:rescue's step and stairs -> demo_out/"
 	@echo "  test             build and run every test (gtest + rostest); what .ci/run calls"
 	@echo "  build            build the catkin workspace in .catkin_ws/"
 	@echo "  target T=NAME    build one CMake target, e.g. T=test_planning"
@@ -96,7 +96,8 @@ test: build
 	cd $(WS) && catkin_make $(CMAKE_ARGS) -j1 run_tests | tee $(WS)/run_tests.log | grep -E '^\[( +OK|  FAILED|  PASSED|  SKIPPED|==========)|^SKIP|error|Error' || true
 	@$(SETUP) && bash $(ROOT)/scripts/test_summary.sh $(WS)/build/test_results
 
-# The main job on the bundled map: plan across the rescue world, validate, draw.
+# The main job on the bundled map: plan up the rescue world's 0.25 m step and stairs to the
+# goal platform (its default start and goal), validate, draw.
 demo: build
 	@mkdir -p $(ROOT)/demo_out
 	@$(SETUP) && rosrun tracked_planner tracked_planner_cli convert --in builtin:rescue \

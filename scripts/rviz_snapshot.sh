@@ -33,8 +33,8 @@ for _ in $(seq 120); do
   sleep 0.5
 done
 sleep 5  # rviz subscribes to the markers; the planner builds them only for subscribers
-echo "rviz-snapshot: planning on builtin:rescue to (5, 0, 0.4)"
-rosservice call /tracked_planner/plan "{goal: {header: {frame_id: map}, pose: {position: {x: 5.0, y: 0.0, z: 0.4}, orientation: {w: 1.0}}}, time_limit: 30.0}" \
+echo "rviz-snapshot: planning on builtin:rescue to (5, 0, 0.76)"
+rosservice call /tracked_planner/plan "{goal: {header: {frame_id: map}, pose: {position: {x: 5.0, y: 0.0, z: 0.76}, orientation: {w: 1.0}}}, time_limit: 30.0}" \
   > "$log_dir/plan.txt" || { cat "$log_dir/launch.log"; exit 1; }
 grep -m1 '^status' "$log_dir/plan.txt"
 sleep "$settle"

@@ -183,18 +183,17 @@ const std::map<std::string, Generator>& generators() {
        [](WorldSpec& spec, HeightMapBuilder& map) {
          const double seed = spec.get("seed", 7);
          requireRange(spec, "seed", seed, 0, 4294967295.0);
-         // A 14 degree ramp 2.4 m wide up to a 0.3 m platform walled everywhere else, a
-         // 0.1 m step, three stairs of 0.1 m and a rubble field on the top platform.
-         const double ramp_angle = deg2rad(14.0);
-         const double ramp_end = 3.2;
-         map.raise([=](double x,
-                       double y) { return x >= kFeatureX && x < ramp_end && std::abs(y) < 1.2; },
-                   [=](double x, double) { return (x - kFeatureX) * std::tan(ramp_angle); });
-         map.raiseBox(ramp_end, 1e9, -1e9, 1e9, 0.3);
-         map.raiseBox(4.4, 1e9, -1e9, 1e9, 0.4);
+         // A collapsed slab's 0.25 m edge across the way, a landing, then a flight of three
+         // standard stairs (0.17 m rise, 0.28 m run) up to the goal platform (0.76 m), rubble
+         // on the platform beyond the goal. The landing (1.4 m) holds the whole robot with its
+         // flippers (1.2 m) between the step and the flight.
+         const double step = 0.25;
+         const double flight_x = 3.4, rise = 0.17, run = 0.28;
+         map.raiseBox(kFeatureX, 1e9, -1e9, 1e9, step);
          for (int k = 0; k < 3; ++k)
-           map.raiseBox(6.0 + 0.3 * k, 1e9, -1e9, 1e9, 0.5 + 0.1 * k);
-         scatterRubble(map, static_cast<std::uint32_t>(seed), 0.3, 7.3, 8.8, -2.5, 2.5, 0.7, 0.12);
+           map.raiseBox(flight_x + k * run, 1e9, -1e9, 1e9, step + (k + 1) * rise);
+         scatterRubble(map, static_cast<std::uint32_t>(seed), 0.3, 6.5, 8.8, -2.5, 2.5,
+                       step + 3 * rise, 0.12);
        }},
   };
   return table;

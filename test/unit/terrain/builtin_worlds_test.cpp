@@ -100,13 +100,19 @@ TEST(BuiltinWorlds, RubbleIsDeterministicPerSeed) {
   EXPECT_LE(s.max.z(), 0.2);
 }
 
-TEST(BuiltinWorlds, RescueGoalIsOnTheStepPlatform) {
+TEST(BuiltinWorlds, RescueGoalIsOnTopOfTheStairs) {
   const BuiltinWorld world = makeBuiltinWorld("rescue", 0.05);
-  EXPECT_NEAR(world.goal.z(), 0.4, 1e-9);
-  EXPECT_NEAR(columnTop(*world.tree, 5.0, 0.0), 0.375, 1e-6);
-  // The platform is walled off beside the ramp: at y = 3, x = 3.3 the top is 0.3 m high.
-  EXPECT_NEAR(columnTop(*world.tree, 3.3, 3.0), 0.275, 1e-6);
-  EXPECT_NEAR(columnTop(*world.tree, 2.9, 3.0), -0.025, 1e-6);
+  // A 0.25 m step at x = 2 m, a landing, three 0.17 / 0.28 m stairs from x = 3.4 m up to the
+  // goal platform at 0.76 m.
+  EXPECT_NEAR(world.start.z(), 0.0, 1e-9);
+  EXPECT_NEAR(world.goal.z(), 0.76, 1e-9);
+  EXPECT_NEAR(columnTop(*world.tree, 1.9, 0.0), -0.025, 1e-6);
+  EXPECT_NEAR(columnTop(*world.tree, 2.1, 0.0), 0.225, 1e-6);
+  EXPECT_NEAR(columnTop(*world.tree, 3.3, 1.5), 0.225, 1e-6);
+  EXPECT_NEAR(columnTop(*world.tree, 3.5, 0.0), 0.375, 1e-6);
+  EXPECT_NEAR(columnTop(*world.tree, 3.8, 0.0), 0.575, 1e-6);
+  EXPECT_NEAR(columnTop(*world.tree, 4.1, 0.0), 0.725, 1e-6);
+  EXPECT_NEAR(columnTop(*world.tree, 5.0, 0.0), 0.725, 1e-6);
 }
 
 TEST(BuiltinWorlds, BadSpecsAreTypedErrors) {

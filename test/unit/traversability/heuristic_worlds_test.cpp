@@ -11,6 +11,7 @@
 #include <thread>
 #include <vector>
 
+#include "test_robots.h"
 #include "test_worlds.h"
 #include "tracked_planner/common/status.h"
 #include "tracked_planner/terrain/builtin_worlds.h"
@@ -151,15 +152,25 @@ TEST(HeuristicWorlds, UpperLevelIsReachedThroughTheRamp) {
 }
 
 TEST(HeuristicWorlds, EveryBuiltinWorldLeadsFromItsStartToItsGoal) {
-  for (const std::string& name : terrain::builtinWorldNames()) {
-    for (double res : {0.1, 0.05}) {
-      SCOPED_TRACE(name + " at " + std::to_string(res));
-      const auto world = terrain::makeBuiltinWorld(name, res);
-      const Heuristic h = buildHeuristic(*world.tree, world.goal, 0.3);
-      const Eigen::Vector3d start = world.start.head<3>();
-      const double v = h.h(start);
-      ASSERT_TRUE(std::isfinite(v)) << "h(start) = " << v;
-      EXPECT_GE(v, (h.goal() - start).norm() - 0.3 - res);  // never below the straight line
+  // Every world for the flippered robot; every one but rescue (a 0.25 m step, 0.17 m stairs)
+  // for the flipper-less robot too.
+  for (const bool flippers : {true, false}) {
+    const TraversabilitySettings s =
+        withRobotLimits({}, flippers ? test::flipperRobot() : test::flipperlessRobot());
+    for (const std::string& name : terrain::builtinWorldNames()) {
+      for (double res : {0.1, 0.05}) {
+        SCOPED_TRACE(name + " at " + std::to_string(res) + (flippers ? "" : ", no flippers"));
+        const auto world = terrain::makeBuiltinWorld(name, res);
+        const Heuristic h = buildHeuristic(*world.tree, world.goal, 0.3, s);
+        const Eigen::Vector3d start = world.start.head<3>();
+        const double v = h.h(start);
+        if (!flippers && name == "rescue") {
+          EXPECT_TRUE(std::isinf(v)) << "h(start) = " << v;
+          continue;
+        }
+        ASSERT_TRUE(std::isfinite(v)) << "h(start) = " << v;
+        EXPECT_GE(v, (h.goal() - start).norm() - 0.3 - res);  // never below the straight line
+      }
     }
   }
 }

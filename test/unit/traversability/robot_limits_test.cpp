@@ -9,6 +9,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "test_robots.h"
 #include "tracked_planner/common/status.h"
 #include "tracked_planner/terrain/builtin_worlds.h"
 #include "tracked_planner/traversability/heuristic.h"
@@ -16,23 +17,8 @@
 namespace tracked_planner::traversability {
 namespace {
 
-// config/robot.yaml's limits with its URDF's geometry (test_physics'
-// RobotLimits.DefaultRobotDerivesItsGeometryFromTheUrdf checks that they are the shipped ones).
-RobotLimits flipperRobot() {
-  RobotLimits l;
-  l.max_step = 0.25;
-  l.max_slope_deg = 40.0;
-  l.max_stairs_slope_deg = 40.0;
-  l.footprint_length = 1.2011;
-  l.footprint_width = 0.62;
-  l.min_clearance = 0.3199;
-  return l;
-}
-
-// config/robot_flipperless.yaml's: RobotLimits' defaults.
-RobotLimits flipperlessRobot() {
-  return RobotLimits{};
-}
+using test::flipperlessRobot;
+using test::flipperRobot;
 
 const char* const kStairs = "stairs:n=5,rise=0.17,run=0.28";  // landing 0.85 m up from 3.12 m
 
