@@ -16,14 +16,15 @@ track:
   max_torque: 60.0           # sprocket motor torque limit (N m)
   max_acceleration: 2.0      # drive controller ramp of the track speed (m/s^2); 0 = none
   max_backbend: 0.15         # largest backward bend between two links (rad)
-  tension: 600.0             # chain pretension from the idler's tensioner spring (N)
-  tensioner_stiffness: 5.0e4 # tensioner spring (N/m)
+  tension: 600.0             # chain pretension: the idler's tensioner force at its built position (N)
+  tensioner_stiffness: 5.0e4 # tensioner spring (N/m); 0 = constant-force tensioner (docs/findings.md)
   tensioner_damping: 500.0   # tensioner damping (N s/m)
+  tensioner_travel: 0.05     # constant-force tensioner only: idler travel out of its built position (m)
 
 flippers:
   element_count: 24          # chain elements per flipper track
   element_mass: 0.04         # one element with its grouser (kg)
-  tension: 200.0             # flipper chain pretension from the tip wheel's tensioner (N)
+  tension: 200.0             # flipper chain pretension: the tip wheel's tensioner force (N)
   max_torque: 30.0           # servo torque limit (N m)
   max_speed: 0.8             # servo speed limit (rad/s)
   servo_gain: 8.0            # servo speed command per radian of error (1/s)
@@ -41,8 +42,9 @@ limits:
 
 world:
   step: 0.01                 # fixed step (s)
-  iterations: 40             # QuickStep iterations (chain model)
-  chain_substeps: 2          # ODE steps per step for the chain (1 tears the light chain in pivot turns)
+  iterations: 20             # QuickStep iterations per substep (chain model)
+  chain_substeps: 6          # ODE steps per step for the chain: hinge stiffness grows as 1/substep^2
+  chain_erp: 0.95            # the chain world's ERP at the full step (0.76 per substep after rescaling)
   surface_iterations: 20     # QuickStep iterations (surface model)
   erp: 0.2                   # joint error reduction (also the planar joint's correction)
   cfm: 1.0e-6                # constraint force mixing
@@ -52,7 +54,7 @@ world:
   max_contacts_per_geom: 4   # contacts kept per robot geom against the terrain
   settle_time: 1.0           # settling after placing the robot (s)
   deterministic: true        # seed every step: bitwise reproducible on any thread
-  belt_slip: 5.0e-3          # surface model: longitudinal belt slip (m/s per N), matched to the chain
+  belt_slip: 3.25e-3         # surface model: longitudinal belt slip (m/s per N), matched to the chain
   materials:                 # mu along the track (fdir1), mu2 across
     track_terrain: {mu: 0.8, mu2: 0.6, soft_erp: 0.8, soft_cfm: 1.0e-5}
     wheel_track: {mu: 1.2, mu2: 1.2, soft_erp: 0.8, soft_cfm: 1.0e-6}

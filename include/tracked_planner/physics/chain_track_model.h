@@ -11,8 +11,9 @@ namespace tracked_planner::physics {
 
 /// @brief The faithful model: per track a side frame carrying the wheels on hinges and a closed
 /// chain of identical grousered elements (plate box + grouser box) joined by hinges, each held
-/// on the track plane by a PlanarJoint. Idlers sit on spring tensioners (hinge2 suspension)
-/// that keep the chain pretensioned. The sprocket's hinge motor (velocity target from the
+/// on the track plane by a PlanarJoint. Idlers sit on tensioners that keep the chain
+/// pretensioned: a spring (hinge2 suspension) or, with tensioner_stiffness 0, a constant force
+/// along a slider with stops. The sprocket's hinge motor (velocity target from the
 /// commanded speed, torque limited) drives the chain through wheel-element friction contacts.
 /// Each flipper is a body on its servoed hinge carrying a loop of the same kind: its big wheel
 /// on the main axle is its sprocket (driven at its side's track speed), its tip wheel its
@@ -44,9 +45,11 @@ class ChainTrackModel : public VehicleModel {
   /// @brief Force in the tensioner spring of loop `loop` (0 left main, 1 right main, then the
   /// flippers in index order) after the last step (N, positive when it pushes the idler out).
   double tensionerForce(int loop) const;
-  /// @brief Compression of loop `loop`'s tensioner spring (m): the idler's distance inside the
-  /// spring's rest point along its travel (tension / stiffness at the built idler position).
-  double tensionerExtension(int loop) const;
+  /// @brief Travel of loop `loop`'s idler from its built position along the tensioner axis (m,
+  /// positive outward: the chain got longer or sank into the wheels).
+  double tensionerTravel(int loop) const;
+  /// @brief Every hinge anchor separation of one loop in chain order (m).
+  std::vector<double> loopHingeGaps(int loop) const;
   /// @brief Sum of the hinge anchor separations of one loop (m).
   double loopHingeGapSum(int loop) const;
   /// @brief Largest hinge anchor separation of one loop (m; loops numbered as above).
@@ -90,6 +93,9 @@ class ChainTrackModel : public VehicleModel {
     std::vector<dJointID> hinges;  ///< link i to link i + 1
     dJointID sprocket = nullptr;
     dJointID tensioner = nullptr;
+    dBodyID idler = nullptr;
+    double tension = 0.0;  ///< constant force pushing the idler out (N; constant-force tensioner)
+    double preload = 0.0;  ///< spring tensioner: its rest point outside the built idler (m)
     dJointFeedback tensioner_feedback{};
     Eigen::Vector3d tensioner_axis = Eigen::Vector3d::Zero();  ///< carrier frame
     double pitch = 0.0;
@@ -118,6 +124,8 @@ class ChainTrackModel : public VehicleModel {
   static constexpr size_t kWarmDoubles = 6;
   /// @brief Applies the accumulated forces of every warm-started joint to its bodies.
   void applyWarmStart();
+  /// @brief Pushes every tensioned idler out along its travel with the loop's pretension.
+  void applyPretension();
   /// @brief Builds a left/right pair of loops; bodies side by side, joints interleaved.
   void buildPair(const LoopSpec spec[2]);
   /// @brief Bodies (wheels, elements) of one loop; returns its hinge points.
@@ -125,7 +133,8 @@ class ChainTrackModel : public VehicleModel {
 
   std::vector<LoopPair> pairs_;  ///< main tracks, then front and rear flippers
   std::vector<std::unique_ptr<PlanarJoint>> planar_;
-  std::vector<WarmJoint> warm_;  ///< never reallocates: ODE points into the feedback
+  std::vector<WarmJoint> warm_;
+  ///< never reallocates: ODE points into the feedback
 };
 
 }  // namespace tracked_planner::physics

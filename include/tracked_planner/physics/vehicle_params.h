@@ -32,7 +32,11 @@ struct TrackParams {
   double max_acceleration = 2.0;  ///< Drive controller ramp of the track speed (m/s^2); 0 = none.
   double max_backbend = 0.15;     ///< Largest backward bend between two links (rad).
   double tension = 600.0;         ///< Chain pretension set by the idler's tensioner spring (N).
-  double tensioner_stiffness = 5e4;  ///< Tensioner spring along the idler's travel (N/m).
+  /// Tensioner spring along the idler's travel (N/m); 0 makes it a constant-force tensioner
+  /// (the pretension pushes the idler out, stops at its built position and tensioner_travel
+  /// further out).
+  double tensioner_stiffness = 5e4;
+  double tensioner_travel = 0.05;    ///< Constant-force tensioner: the idler's outward travel (m).
   double tensioner_damping = 500.0;  ///< Tensioner damping (N s/m).
 };
 

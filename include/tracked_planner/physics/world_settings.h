@@ -28,7 +28,11 @@ struct WorldSettings {
   /// as body forces, the solve adds the correction). QuickStep starts every row at zero, and
   /// 40 sweeps do not carry the tension round a light 40-link loop: it then runs slack.
   bool chain_warm_start = false;
-  double erp = 0.2;                 ///< Global error reduction (joints, planar joint correction).
+  double erp = 0.2;  ///< Global error reduction (joints, planar joint correction).
+  /// Error reduction of the chain model's world instead of `erp` (0: `erp`). The light links'
+  /// hinges open by what one step's unconverged solve leaves, and ERP is the part of it the
+  /// next step takes back (see docs/architecture.md, chain model).
+  double chain_erp = 0.0;
   double cfm = 1e-6;                ///< Global constraint force mixing.
   double gravity = -9.81;           ///< Gravity along world z (m/s^2).
   double surface_layer = 0.002;     ///< Allowed penetration before correction (m).

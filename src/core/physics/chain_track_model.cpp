@@ -130,6 +130,19 @@ void ChainTrackModel::applyWarmStart() {
   }
 }
 
+void ChainTrackModel::applyPretension() {
+  for (const LoopPair& pair : pairs_) {
+    for (const Loop& loop : pair.loop) {
+      if (loop.tension <= 0.0) continue;
+      const Eigen::Vector3d f = loop.tension * (bodyRotation(loop.carrier) * loop.tensioner_axis);
+      // At the idler's axle on both bodies: the pair is a pure internal force.
+      const dReal* at = dBodyGetPosition(loop.idler);
+      dBodyAddForce(loop.idler, f.x(), f.y(), f.z());
+      dBodyAddForceAtPos(loop.carrier, -f.x(), -f.y(), -f.z(), at[0], at[1], at[2]);
+    }
+  }
+}
+
 void ChainTrackModel::finishStep() {
   for (WarmJoint& w : warm_) {
     const dJointFeedback& f = w.feedback;
@@ -208,32 +221,51 @@ std::vector<Eigen::Vector2d> ChainTrackModel::buildLoopBodies(const LoopSpec& sp
     wheel.body = addBody(pose, m);
     wheel.geom = addCylinder(wheel.body, contact_radius, spec.width);
     if (w.role == WheelRole::kIdler) {
-      // Tensioner: a hinge2 whose suspension (along axis 1, the idler's travel away from the
-      // other axles) is a spring-damper; its rest point lies tension/stiffness further out,
-      // so the chain built around the nominal idler position starts pretensioned.
       Eigen::Vector2d centroid = Eigen::Vector2d::Zero();
       for (const Eigen::Vector2d& c : centres)
         centroid += c / static_cast<double>(centres.size());
+      // The idler travels away from the centroid of the axles.
       const Eigen::Vector2d dir = (Eigen::Vector2d(w.x, w.z) - centroid).normalized();
-      const double preload = spec.tension / t.tensioner_stiffness;
-      const Eigen::Vector3d out(w.x + preload * dir.x(), y, w.z + preload * dir.y());
-      dBodySetPosition(wheel.body, out.x(), out.y(), out.z());
-      wheel.hinge = dJointCreateHinge2(world_.world(), nullptr);
-      dJointAttach(wheel.hinge, spec.carrier, wheel.body);
-      dJointSetHinge2Anchor(wheel.hinge, out.x(), out.y(), out.z());
-      const dReal axis1[3] = {dir.x(), 0.0, dir.y()};
-      const dReal axis2[3] = {0.0, 1.0, 0.0};
-      dJointSetHinge2Axes(wheel.hinge, axis1, axis2);
-      dJointSetHinge2Param(wheel.hinge, dParamLoStop, 0.0);
-      dJointSetHinge2Param(wheel.hinge, dParamHiStop, 0.0);
-      const double h = world_.settings().step;
-      const double hk = h * t.tensioner_stiffness;
-      dJointSetHinge2Param(wheel.hinge, dParamSuspensionERP, hk / (hk + t.tensioner_damping));
-      dJointSetHinge2Param(wheel.hinge, dParamSuspensionCFM, 1.0 / (hk + t.tensioner_damping));
-      dBodySetPosition(wheel.body, w.x, y, w.z);
+      if (t.tensioner_stiffness > 0.0) {
+        // Spring tensioner: a hinge2 whose suspension (axis 1, the travel) is a spring-damper
+        // with its rest point tension/stiffness further out, so the chain built around the
+        // nominal idler position starts pretensioned.
+        const double preload = spec.tension / t.tensioner_stiffness;
+        const Eigen::Vector3d out(w.x + preload * dir.x(), y, w.z + preload * dir.y());
+        dBodySetPosition(wheel.body, out.x(), out.y(), out.z());
+        wheel.hinge = dJointCreateHinge2(world_.world(), nullptr);
+        dJointAttach(wheel.hinge, spec.carrier, wheel.body);
+        dJointSetHinge2Anchor(wheel.hinge, out.x(), out.y(), out.z());
+        const dReal axis1[3] = {dir.x(), 0.0, dir.y()};
+        const dReal axis2[3] = {0.0, 1.0, 0.0};
+        dJointSetHinge2Axes(wheel.hinge, axis1, axis2);
+        dJointSetHinge2Param(wheel.hinge, dParamLoStop, 0.0);
+        dJointSetHinge2Param(wheel.hinge, dParamHiStop, 0.0);
+        const double h = world_.settings().step;
+        const double hk = h * t.tensioner_stiffness;
+        dJointSetHinge2Param(wheel.hinge, dParamSuspensionERP, hk / (hk + t.tensioner_damping));
+        dJointSetHinge2Param(wheel.hinge, dParamSuspensionCFM, 1.0 / (hk + t.tensioner_damping));
+        dBodySetPosition(wheel.body, w.x, y, w.z);
+      } else {
+        // Constant-force tensioner: the idler slides along its travel (a PR joint: prismatic
+        // inward axis, then the axle) pushed out by the pretension (applyPretension()), with
+        // a stop at the built position and one tensioner_travel further out. Whatever the
+        // links' sinking into the wheels and the solver's stretch of the hinges take up, the
+        // chain carries the pretension; loads from the ground cannot push the idler in.
+        wheel.hinge = dJointCreatePR(world_.world(), nullptr);
+        dJointAttach(wheel.hinge, spec.carrier, wheel.body);
+        dJointSetPRAnchor(wheel.hinge, w.x, y, w.z);
+        dJointSetPRAxis1(wheel.hinge, -dir.x(), 0.0, -dir.y());
+        dJointSetPRAxis2(wheel.hinge, 0.0, 1.0, 0.0);
+        dJointSetPRParam(wheel.hinge, dParamLoStop, 0.0);
+        dJointSetPRParam(wheel.hinge, dParamHiStop, t.tensioner_travel);
+        if (!loop->tensioner) loop->tension = spec.tension;
+      }
       if (!loop->tensioner) {
         loop->tensioner = wheel.hinge;
+        loop->idler = wheel.body;
         loop->tensioner_axis = Eigen::Vector3d(dir.x(), 0.0, dir.y());
+        loop->preload = t.tensioner_stiffness > 0.0 ? spec.tension / t.tensioner_stiffness : 0.0;
       }
     } else {
       wheel.hinge = dJointCreateHinge(world_.world(), nullptr);
@@ -330,6 +362,7 @@ void ChainTrackModel::prepareStep() {
   rampSetpoints();
   driveFlippers();
   applyWarmStart();
+  applyPretension();
   // Forward track speed turns each sprocket about +y (the bottom run moves backwards); the
   // flippers' belts run with their side's main track.
   for (const LoopPair& pair : pairs_) {
@@ -399,8 +432,9 @@ double ChainTrackModel::tensionerForce(int index) const {
   if (!loop.tensioner) return 0.0;
   const Eigen::Vector3d axis = bodyRotation(loop.carrier) * loop.tensioner_axis;
   const dJointFeedback& f = loop.tensioner_feedback;
-  // Body 2 is the idler: the force the tensioner puts on it along its travel.
-  return f.f2[0] * axis.x() + f.f2[1] * axis.y() + f.f2[2] * axis.z();
+  // Body 2 is the idler: the joint's force on it along its travel (the spring, or the stops of
+  // a constant-force tensioner) plus the constant pretension force.
+  return loop.tension + f.f2[0] * axis.x() + f.f2[1] * axis.y() + f.f2[2] * axis.z();
 }
 
 void ChainTrackModel::planarErrors(double* offset, double* angle) const {
@@ -412,15 +446,24 @@ void ChainTrackModel::planarErrors(double* offset, double* angle) const {
   }
 }
 
-double ChainTrackModel::tensionerExtension(int index) const {
+double ChainTrackModel::tensionerTravel(int index) const {
   const Loop& loop = pairs_[index / 2].loop[index % 2];
   if (!loop.tensioner) return 0.0;
+  if (dJointGetType(loop.tensioner) == dJointTypePR) return dJointGetPRPosition(loop.tensioner);
   dVector3 a1, a2, axis;
   dJointGetHinge2Anchor(loop.tensioner, a1);
   dJointGetHinge2Anchor2(loop.tensioner, a2);
   dJointGetHinge2Axis1(loop.tensioner, axis);
-  // Anchor 1 (carrier) is the spring's rest point; the idler is built preload inside it.
-  return (a1[0] - a2[0]) * axis[0] + (a1[1] - a2[1]) * axis[1] + (a1[2] - a2[2]) * axis[2];
+  // Anchor 1 (carrier) is the spring's rest point, preload outside the built idler position.
+  return loop.preload -
+         ((a1[0] - a2[0]) * axis[0] + (a1[1] - a2[1]) * axis[1] + (a1[2] - a2[2]) * axis[2]);
+}
+
+std::vector<double> ChainTrackModel::loopHingeGaps(int index) const {
+  std::vector<double> out;
+  for (dJointID h : pairs_[index / 2].loop[index % 2].hinges)
+    out.push_back(hingeGap(h));
+  return out;
 }
 
 double ChainTrackModel::loopHingeGapSum(int index) const {

@@ -55,6 +55,7 @@ const YamlFields<WorldSettings>& worldFields() {
     f.add("iterations", &W::iterations);
     f.add("surface_iterations", &W::surface_iterations);
     f.add("chain_substeps", &W::chain_substeps);
+    f.add("chain_erp", &W::chain_erp);
     f.add("chain_warm_start", &W::chain_warm_start);
     f.add("erp", &W::erp);
     f.add("cfm", &W::cfm);
@@ -90,6 +91,7 @@ const YamlFields<TrackParams>& trackFields() {
     f.add("tension", &T::tension);
     f.add("tensioner_stiffness", &T::tensioner_stiffness);
     f.add("tensioner_damping", &T::tensioner_damping);
+    f.add("tensioner_travel", &T::tensioner_travel);
     return f;
   }();
   return table;

@@ -34,7 +34,9 @@ Simulation::Simulation(std::shared_ptr<const octomap::OcTree> map, const Vehicle
   // ramp, which read the world's step) runs at step / chain_substeps, with ERP/CFM rescaled to
   // the stiffness and damping they mean at the full step.
   substeps_ = model == ModelType::kChain ? settings_.chain_substeps : 1;
-  world_ = std::make_unique<OdeWorld>(substepSettings(settings_, substeps_));
+  WorldSettings own = settings_;
+  if (model == ModelType::kChain && settings_.chain_erp > 0.0) own.erp = settings_.chain_erp;
+  world_ = std::make_unique<OdeWorld>(substepSettings(own, substeps_));
   terrain_ = std::make_unique<OctreeTerrain>(std::move(map), world_->space());
   terrain_->setMaxContacts(settings_.max_contacts_per_geom);
   if (model == ModelType::kChain) {
@@ -267,9 +269,11 @@ void Simulation::step() {
     wheel = wheel || vehicle_model_->wheelContact();
     world_->step(index * static_cast<unsigned long>(substeps_) + static_cast<unsigned long>(k));
     vehicle_model_->finishStep();
-    for (dBodyID body : vehicle_model_->bodies())
-      canonicaliseOrientation(body);
   }
+  // Only the state between steps is snapshot state: canonical orientations there suffice for
+  // bitwise restores (once per step, not per substep: the search was 10 % of a chain step).
+  for (dBodyID body : vehicle_model_->bodies())
+    canonicaliseOrientation(body);
   step_chassis_contact_ = chassis;
   step_wheel_contact_ = wheel;
   time_ += settings_.step;

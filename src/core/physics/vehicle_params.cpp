@@ -141,9 +141,11 @@ void validate(const VehicleParams& p) {
   if (!std::isfinite(t.max_backbend) || t.max_backbend < 0.0 || t.max_backbend > 1.5) {
     fail("track max_backbend must be in [0, 1.5] rad");
   }
-  requirePositive(t.tensioner_stiffness, "track tensioner_stiffness");
+  if (!std::isfinite(t.tensioner_stiffness) || t.tensioner_stiffness < 0.0)
+    fail("track tensioner_stiffness must be >= 0");
   if (!std::isfinite(t.tensioner_damping) || t.tensioner_damping < 0.0)
     fail("track tensioner_damping must be >= 0");
+  requirePositive(t.tensioner_travel, "track tensioner_travel");
   if (!std::isfinite(t.element_length) || t.element_length < 0.0) {
     fail("track element_length must be >= 0 (0 = automatic)");
   }

@@ -30,6 +30,8 @@ void validate(const WorldSettings& s) {
         "surface_iterations must be in [1, 1000]");
   check(s.chain_substeps >= 1 && s.chain_substeps <= 16, "chain_substeps must be in [1, 16]");
   check(std::isfinite(s.erp) && s.erp > 0.0 && s.erp <= 1.0, "erp must be in (0, 1]");
+  check(std::isfinite(s.chain_erp) && s.chain_erp >= 0.0 && s.chain_erp <= 1.0,
+        "chain_erp must be in [0, 1] (0: erp)");
   check(std::isfinite(s.cfm) && s.cfm >= 0.0, "cfm must be >= 0");
   check(std::isfinite(s.gravity), "gravity must be finite");
   check(std::isfinite(s.surface_layer) && s.surface_layer >= 0.0, "surface_layer must be >= 0");

@@ -158,33 +158,33 @@ TEST(FlipperClimbing, SurfaceNotAFortyFiveDegreeRamp) {
   ramp(ModelType::kSurface, 45.0, false);
 }
 
-// The chain model with flippers does not climb yet: its light (0.04-0.08 kg) links on 40 PGS
-// iterations leave the chains slack (tensioner force a few tens of N against a 600 N
-// pretension) and they come apart at the first riser (hinge gaps past 6 cm, then exploding;
-// docs/findings.md), so the negative cases would pass only because it blows up. Disabled until
-// the chain holds together; run with --gtest_also_run_disabled_tests.
+// The chain model (6 substeps of 20 sweeps, chain ERP 0.95) takes the step, the ramp and the
+// negatives. Known failures: on the staircase (up: x 1.62 m, down: x 1.90 m) and over the
+// 0.3 m gap (x 2.48 m) the run turns unstable (a body past HealthLimits) where the flippers
+// first carry the robot onto an edge; docs/findings.md (2026-12-16 19:15). Run with
+// --gtest_also_run_disabled_tests.
 TEST(FlipperClimbing, DISABLED_ChainStairsUp) {
   stairsUp(ModelType::kChain);
 }
 TEST(FlipperClimbing, DISABLED_ChainStairsDown) {
   stairsDown(ModelType::kChain);
 }
-TEST(FlipperClimbing, DISABLED_ChainStepOfAQuarterMetre) {
+TEST(FlipperClimbing, ChainStepOfAQuarterMetre) {
   stepOfQuarterMetre(ModelType::kChain);
 }
-TEST(FlipperClimbing, DISABLED_ChainNotAHalfMetreStep) {
+TEST(FlipperClimbing, ChainNotAHalfMetreStep) {
   notAHalfMetreStep(ModelType::kChain);
 }
 TEST(FlipperClimbing, DISABLED_ChainGapOfThirtyCentimetres) {
   gap(ModelType::kChain, 0.3, true);
 }
-TEST(FlipperClimbing, DISABLED_ChainNotAGapWiderThanTheRobot) {
+TEST(FlipperClimbing, ChainNotAGapWiderThanTheRobot) {
   gap(ModelType::kChain, 1.4, false);
 }
-TEST(FlipperClimbing, DISABLED_ChainThirtyDegreeRamp) {
+TEST(FlipperClimbing, ChainThirtyDegreeRamp) {
   ramp(ModelType::kChain, 30.0, true);
 }
-TEST(FlipperClimbing, DISABLED_ChainNotAFortyFiveDegreeRamp) {
+TEST(FlipperClimbing, ChainNotAFortyFiveDegreeRamp) {
   ramp(ModelType::kChain, 45.0, false);
 }
 
