@@ -3,6 +3,16 @@ planner:
   planner: kpiece            # kpiece | rrt | sst | est | pdst
   controls_per_step: 8       # k: simulated candidates ranked by the heuristic per expansion
   use_heuristic: true        # false: OMPL's own control samplers
+  progress_by_heuristic: true  # with the heuristic, planners measure progress by h (KPIECE1's cells)
+  flipper_control: pairs     # pairs (front, rear targets) | independent (four) | fixed (default posture)
+  # The heuristic's candidates: keep the source's track command / flipper targets with these
+  # chances, else tracks uniform and flippers from a posture [front, rear] plus noise.
+  track_keep_probability: 0.5
+  track_noise: 0.1           # m/s on a kept track command
+  flipper_sampling: postures # postures | uniform (over the joint range)
+  flipper_postures: [[0.6, 0.3], [0.0, 0.0], [0.6, 0.0], [-0.6, 0.0], [0.0, 0.6]]
+  flipper_posture_noise: 0.1 # rad per flipper
+  flipper_keep_probability: 0.5
   model: surface             # chain (faithful grousered chains) | surface (fast)
   time_limit: 60.0           # s
   seed: 1                    # same seed, same plan

@@ -38,6 +38,7 @@ struct PlanArgs {
   std::optional<int> k;
   bool no_heuristic = false;
   std::string model;
+  std::string flippers;
   std::optional<double> time_limit;
   std::optional<long long> seed;
   std::optional<int> workers;
@@ -59,6 +60,7 @@ planning::PlannerSettings settingsFrom(const PlanArgs& a) {
   if (a.k) s.controls_per_step = *a.k;
   if (a.no_heuristic) s.use_heuristic = false;
   if (!a.model.empty()) s.model = physics::modelTypeFromString(a.model);
+  if (!a.flippers.empty()) s.flipper_control = planning::flipperControlFromString(a.flippers);
   if (a.time_limit) s.time_limit = *a.time_limit;
   if (a.seed) s.seed = seedFrom(*a.seed, "--seed");
   if (a.workers) s.workers = *a.workers;
@@ -206,6 +208,8 @@ void registerPlanCommand(CLI::App& app) {
       "k candidates ranked by the heuristic per expansion, in [1, 1024] (default from config)");
   cmd->add_flag("--no-heuristic", a->no_heuristic, "use OMPL's own control samplers");
   cmd->add_option("--model", a->model, "chain | surface (default from config)");
+  cmd->add_option("--flippers", a->flippers,
+                  "flipper control: pairs | independent | fixed (default from config)");
   cmd->add_option_function<double>(
       "--time-limit", [a](double t) { a->time_limit = t; },
       "planning time limit in s, in (0, 86400] (default from config)");

@@ -53,6 +53,8 @@ class Simulation {
 
   /// @brief Doubles per snapshot (fixed for the model).
   size_t snapshotSize() const;
+  /// @brief Offset of the flipper servo targets [fl, fr, rl, rr] in a snapshot.
+  size_t snapshotFlipperTargets() const;
   /// @brief The full state.
   std::vector<double> snapshot() const;
   /// @brief Writes the full state into `out` (snapshotSize() doubles).
@@ -67,6 +69,9 @@ class Simulation {
   /// @brief Sets the servo targets (rad) of the front pair and the rear pair (clamped to the
   /// joint limits; NaN keeps a target). No effect without flippers.
   void setFlipperTargets(double front, double rear);
+  /// @brief Sets one flipper's servo target (rad; index as flipperTargets(), clamped to the
+  /// joint limits). Throws Error(kInvalidInput) for an index out of range.
+  void setFlipperTarget(int flipper, double target);
   /// @brief Servo targets [fl, fr, rl, rr] (rad).
   std::vector<double> flipperTargets() const;
   /// @brief Joint angles [fl, fr, rl, rr] (rad; 0 in line with the main track, + tip up).

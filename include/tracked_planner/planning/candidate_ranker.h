@@ -5,10 +5,10 @@
 #include <memory>
 #include <vector>
 
-#include <ompl/control/ControlSampler.h>
 #include <ompl/control/SpaceInformation.h>
 #include <ompl/util/RandomNumbers.h>
 
+#include "tracked_planner/planning/candidate_controls.h"
 #include "tracked_planner/planning/physics_state_space.h"
 #include "tracked_planner/planning/replay_propagator.h"
 #include "tracked_planner/planning/worker_pool.h"
@@ -40,13 +40,13 @@ struct SearchStats {
 /// control itself does not simulate it again.
 class CandidateRanker {
  public:
-  /// @brief A ranker drawing `k` candidates per call, simulating them with `physics` and
-  /// recording the winner in `replay` (may be null); both must outlive it.
+  /// @brief A ranker drawing `k` candidates per call from `candidates`, simulating them with
+  /// `physics` and recording the winner in `replay` (may be null); both must outlive it.
   CandidateRanker(const ompl::control::SpaceInformation* si, const PhysicsStateSpace* space,
                   const ompl::control::StatePropagator* physics, ReplayPropagator* replay,
-                  std::shared_ptr<const traversability::Heuristic> heuristic, int k,
-                  unsigned failure_backoff, std::shared_ptr<WorkerPool> workers,
-                  std::shared_ptr<SearchStats> stats);
+                  std::shared_ptr<const traversability::Heuristic> heuristic,
+                  CandidateControls candidates, int k, unsigned failure_backoff,
+                  std::shared_ptr<WorkerPool> workers, std::shared_ptr<SearchStats> stats);
   ~CandidateRanker();
   CandidateRanker(const CandidateRanker&) = delete;
   CandidateRanker& operator=(const CandidateRanker&) = delete;
@@ -69,7 +69,7 @@ class CandidateRanker {
   std::shared_ptr<const traversability::Heuristic> heuristic_;
   std::shared_ptr<WorkerPool> workers_;
   std::shared_ptr<SearchStats> stats_;
-  ompl::control::ControlSamplerPtr sampler_;
+  CandidateControls candidates_;
   const unsigned failure_backoff_;
   ompl::RNG rng_;
   std::vector<ompl::control::Control*> controls_;

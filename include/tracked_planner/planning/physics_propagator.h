@@ -7,14 +7,16 @@
 #include <ompl/control/StatePropagator.h>
 
 #include "tracked_planner/physics/health.h"
+#include "tracked_planner/planning/control_layout.h"
 #include "tracked_planner/planning/physics_state_space.h"
 #include "tracked_planner/planning/search_stop.h"
 #include "tracked_planner/planning/simulation_pool.h"
 
 namespace tracked_planner::planning {
 
-/// @brief Propagates a state by simulating it: restore the snapshot, command the track speeds,
-/// step the ODE world for the duration, snapshot the result and record its StateFlag bits.
+/// @brief Propagates a state by simulating it: restore the snapshot, command the track speeds
+/// and flipper targets (as `layout` reads the control), step the ODE world for the duration,
+/// snapshot the result and record its StateFlag bits.
 ///
 /// Thread-safe: each thread simulates in its own world from the pool. A non-finite or
 /// exploding input state is not simulated at all (ODE aborts on a non-finite quaternion): the
@@ -24,9 +26,11 @@ namespace tracked_planner::planning {
 /// so a cancel or the time limit never waits for a long motion or k candidates to finish.
 class PhysicsPropagator : public ompl::control::StatePropagator {
  public:
-  /// @brief A propagator over `space`, simulating in `pool`'s worlds.
+  /// @brief A propagator over `space`, simulating in `pool`'s worlds, reading controls through
+  /// `layout`.
   PhysicsPropagator(ompl::control::SpaceInformation* si, const PhysicsStateSpace* space,
-                    std::shared_ptr<SimulationPool> pool, physics::HealthLimits limits = {});
+                    std::shared_ptr<SimulationPool> pool, ControlLayout layout,
+                    physics::HealthLimits limits = {});
 
   /// @brief See the class comment.
   void propagate(const ompl::base::State* state, const ompl::control::Control* control,
@@ -49,6 +53,7 @@ class PhysicsPropagator : public ompl::control::StatePropagator {
  private:
   const PhysicsStateSpace* space_;
   std::shared_ptr<SimulationPool> pool_;
+  ControlLayout layout_;
   physics::HealthLimits limits_;
   const SearchStop* stop_ = nullptr;
   mutable std::atomic<std::size_t> propagations_{0};

@@ -1,20 +1,56 @@
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <map>
 #include <string>
+#include <vector>
 
 #include "tracked_planner/physics/vehicle_model.h"
 
 namespace tracked_planner::planning {
+
+/// @brief How the planner commands the flippers: `pairs` (one target for the front pair, one
+/// for the rear pair), `independent` (four targets) or `fixed` (they hold the robot's default
+/// posture; the two-track control space, the baseline).
+enum class FlipperControl { kPairs, kIndependent, kFixed };
+
+/// @brief Parses "pairs", "independent" or "fixed"; throws Error(kInvalidInput) otherwise.
+FlipperControl flipperControlFromString(const std::string& name);
+/// @brief The setting's name.
+std::string toString(FlipperControl control);
+
+/// @brief How the heuristic draws its candidate controls (OMPL's own sampler draws every
+/// dimension uniformly).
+struct CandidateSampling {
+  /// Chance that a candidate keeps the source state's track command (plus `track_noise`):
+  /// climbing needs a steady command for seconds (a staircase at 0.4 m/s or more), which
+  /// uniform draws of two track speeds rarely repeat.
+  double track_keep_probability = 0.5;
+  double track_noise = 0.1;  ///< m/s of Gaussian noise on a kept track command
+  /// Draw flipper targets uniformly over the joint range instead of from the postures.
+  bool uniform_flippers = false;
+  /// Postures [front, rear] (rad) a candidate starts from, each equally likely: the default
+  /// posture, level (gaps, stair flights), front raised (approaching an edge), front pressed
+  /// down (cresting) and rear raised (descending), as the open-loop climbs drive them.
+  std::vector<std::array<double, 2>> postures{
+      {0.6, 0.3}, {0.0, 0.0}, {0.6, 0.0}, {-0.6, 0.0}, {0.0, 0.6}};
+  double posture_noise = 0.1;             ///< rad of Gaussian noise on a posture, per flipper
+  double flipper_keep_probability = 0.5;  ///< chance that a candidate keeps the source's targets
+};
 
 /// @brief Planner parameters; `config/planner.yaml` mirrors them (section `planner:`).
 struct PlannerSettings {
   std::string planner = "kpiece";  ///< kpiece, rrt, sst, est or pdst
   int controls_per_step = 8;       ///< k: candidates ranked by the heuristic per expansion
   bool use_heuristic = true;       ///< false: OMPL's own control samplers
+  /// With the heuristic: planners measure progress by h (ContactGoal::rankByHeuristic), so
+  /// KPIECE1 grows its tree where the terrain graph says the goal is nearest.
+  bool progress_by_heuristic = true;
   physics::ModelType model = physics::ModelType::kSurface;
-  double time_limit = 60.0;              ///< s of planning (wall clock)
+  FlipperControl flipper_control = FlipperControl::kPairs;  ///< ignored without flippers
+  CandidateSampling candidates;                             ///< the heuristic's candidates
+  double time_limit = 60.0;                                 ///< s of planning (wall clock)
   std::uint32_t seed = 1;                ///< seeds OMPL and our samplers; same seed, same plan
   double goal_radius = 0.5;              ///< m around the goal's ground-contact point
   double goal_yaw_tolerance_deg = 20.0;  ///< heading tolerance of a request with a goal yaw

@@ -128,6 +128,10 @@ size_t Simulation::snapshotSize() const {
          static_cast<size_t>(vehicle_model_->flipperCount()) + vehicle_model_->solverStateSize();
 }
 
+size_t Simulation::snapshotFlipperTargets() const {
+  return kHeader + kPerBody * vehicle_model_->bodies().size();
+}
+
 std::vector<double> Simulation::snapshot() const {
   std::vector<double> out(snapshotSize());
   snapshot(out.data());
@@ -184,6 +188,15 @@ int Simulation::flipperCount() const {
 void Simulation::setFlipperTargets(double front, double rear) {
   for (int f = 0; f < vehicle_model_->flipperCount(); ++f)
     vehicle_model_->setFlipperTarget(f, f < 2 ? front : rear);
+}
+
+void Simulation::setFlipperTarget(int flipper, double target) {
+  if (flipper < 0 || flipper >= vehicle_model_->flipperCount()) {
+    throw Error(Status::kInvalidInput,
+                "flipper index " + std::to_string(flipper) + " out of range (" +
+                    std::to_string(vehicle_model_->flipperCount()) + " flippers)");
+  }
+  vehicle_model_->setFlipperTarget(flipper, target);
 }
 
 std::vector<double> Simulation::flipperTargets() const {

@@ -2,14 +2,17 @@
 
 #include <cmath>
 
+#include <ompl/control/spaces/RealVectorControlSpace.h>
+
 namespace tracked_planner::planning {
 
 CandidateRanker::CandidateRanker(const ompl::control::SpaceInformation* si,
                                  const PhysicsStateSpace* space,
                                  const ompl::control::StatePropagator* physics,
                                  ReplayPropagator* replay,
-                                 std::shared_ptr<const traversability::Heuristic> heuristic, int k,
-                                 unsigned failure_backoff, std::shared_ptr<WorkerPool> workers,
+                                 std::shared_ptr<const traversability::Heuristic> heuristic,
+                                 CandidateControls candidates, int k, unsigned failure_backoff,
+                                 std::shared_ptr<WorkerPool> workers,
                                  std::shared_ptr<SearchStats> stats)
     : si_(si),
       space_(space),
@@ -18,7 +21,7 @@ CandidateRanker::CandidateRanker(const ompl::control::SpaceInformation* si,
       heuristic_(std::move(heuristic)),
       workers_(std::move(workers)),
       stats_(std::move(stats)),
-      sampler_(si->getControlSpace()->allocDefaultControlSampler()),
+      candidates_(std::move(candidates)),
       failure_backoff_(failure_backoff),
       motions_(static_cast<std::size_t>(k)),
       durations_(static_cast<std::size_t>(k)),
@@ -61,7 +64,9 @@ unsigned CandidateRanker::choose(const ompl::base::State* source, ompl::control:
   const unsigned min_steps = si_->getMinControlDuration();
   const unsigned max_steps = si_->getMaxControlDuration();
   for (std::size_t i = 0; i < k; ++i) {
-    sampler_->sample(controls_[i]);
+    candidates_.draw(PhysicsStateSpace::snapshot(source),
+                     controls_[i]->as<ompl::control::RealVectorControlSpace::ControlType>()->values,
+                     rng_);
     durations_[i] = static_cast<unsigned>(
         rng_.uniformInt(static_cast<int>(min_steps), static_cast<int>(max_steps)));
   }

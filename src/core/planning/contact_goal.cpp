@@ -25,13 +25,14 @@ ContactGoal::ContactGoal(const ompl::base::SpaceInformationPtr& si, const Physic
   setThreshold(radius);
 }
 
+double ContactGoal::headingPenalty(const Eigen::Isometry3d& chassis) const {
+  if (!yaw_) return 0.0;
+  const double excess = headingError(chassis, *yaw_) - yaw_tolerance_;
+  return excess > 0.0 ? getThreshold() + kMetresPerRadian * excess : 0.0;
+}
+
 double ContactGoal::distanceOf(const Eigen::Isometry3d& chassis) const {
-  double d = (contactPointOf(chassis, space_->groundOffset()) - goal_).norm();
-  if (yaw_) {
-    const double excess = headingError(chassis, *yaw_) - yaw_tolerance_;
-    if (excess > 0.0) d += getThreshold() + kMetresPerRadian * excess;
-  }
-  return d;
+  return (contactPointOf(chassis, space_->groundOffset()) - goal_).norm() + headingPenalty(chassis);
 }
 
 double ContactGoal::distanceGoal(const ompl::base::State* state) const {
@@ -39,8 +40,19 @@ double ContactGoal::distanceGoal(const ompl::base::State* state) const {
 }
 
 bool ContactGoal::isSatisfied(const ompl::base::State* state, double* distance) const {
-  const bool satisfied = ompl::base::GoalRegion::isSatisfied(state, distance);
+  const Eigen::Isometry3d chassis = space_->chassisPose(state);
+  const Eigen::Vector3d contact = contactPointOf(chassis, space_->groundOffset());
+  const double penalty = headingPenalty(chassis);
+  const double d = (contact - goal_).norm() + penalty;
+  const bool satisfied = d <= getThreshold();
   if (satisfied) reached_.store(true);
+  if (distance != nullptr) {
+    *distance = d;
+    if (heuristic_ && !satisfied) {
+      const double h = heuristic_->h(contact);
+      *distance = std::isfinite(h) ? h + penalty : kUnreachableDistance;
+    }
+  }
   return satisfied;
 }
 

@@ -9,9 +9,13 @@ namespace tracked_planner::planning {
 
 PhysicsPropagator::PhysicsPropagator(ompl::control::SpaceInformation* si,
                                      const PhysicsStateSpace* space,
-                                     std::shared_ptr<SimulationPool> pool,
+                                     std::shared_ptr<SimulationPool> pool, ControlLayout layout,
                                      physics::HealthLimits limits)
-    : ompl::control::StatePropagator(si), space_(space), pool_(std::move(pool)), limits_(limits) {}
+    : ompl::control::StatePropagator(si),
+      space_(space),
+      pool_(std::move(pool)),
+      layout_(layout),
+      limits_(limits) {}
 
 unsigned PhysicsPropagator::flagsOf(const physics::Simulation& sim,
                                     const physics::HealthLimits& limits) {
@@ -46,7 +50,7 @@ void PhysicsPropagator::propagate(const ompl::base::State* state,
     ++propagations_;
     return;
   }
-  sim.setTrackSpeeds(u[0], u[1]);
+  layout_.apply(u, sim);
   const long steps = std::lround(duration / sim.stepTime());
   unsigned flags = 0;
   long done = 0;

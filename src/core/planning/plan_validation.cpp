@@ -78,6 +78,8 @@ ValidationResult validatePlan(std::shared_ptr<const octomap::OcTree> map,
   for (const PathPoint& p : path) {
     if (p.duration <= 0.0 || !result.failure.empty()) continue;
     sim.setTrackSpeeds(p.left, p.right);
+    for (std::size_t f = 0; f < p.flipper_targets.size(); ++f)
+      sim.setFlipperTarget(static_cast<int>(f), p.flipper_targets[f]);
     const long steps = std::lround(p.duration / sim.stepTime());
     for (long i = 1; i <= steps; ++i) {
       sim.step();

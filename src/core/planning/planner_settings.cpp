@@ -21,6 +21,26 @@ void requirePositive(double value, const std::string& name) {
 
 }  // namespace
 
+FlipperControl flipperControlFromString(const std::string& name) {
+  if (name == "pairs") return FlipperControl::kPairs;
+  if (name == "independent") return FlipperControl::kIndependent;
+  if (name == "fixed") return FlipperControl::kFixed;
+  throw Error(Status::kInvalidInput,
+              "unknown flipper control '" + name + "' (pairs, independent, fixed)");
+}
+
+std::string toString(FlipperControl control) {
+  switch (control) {
+    case FlipperControl::kPairs:
+      return "pairs";
+    case FlipperControl::kIndependent:
+      return "independent";
+    case FlipperControl::kFixed:
+      break;
+  }
+  return "fixed";
+}
+
 void validate(const PlannerSettings& s) {
   static const std::set<std::string> kPlanners{"kpiece", "rrt", "sst", "est", "pdst"};
   if (!kPlanners.count(s.planner)) {
@@ -29,6 +49,20 @@ void validate(const PlannerSettings& s) {
   if (s.controls_per_step < 1 || s.controls_per_step > 1024) {
     bad("controls_per_step must be in [1, 1024], got " + std::to_string(s.controls_per_step));
   }
+  const CandidateSampling& c = s.candidates;
+  const auto probability = [](double p) { return p >= 0.0 && p <= 1.0; };
+  if (!probability(c.track_keep_probability)) bad("track_keep_probability must be in [0, 1]");
+  if (!std::isfinite(c.track_noise) || c.track_noise < 0.0) bad("track_noise must be >= 0");
+  if (!c.uniform_flippers && c.postures.empty()) bad("flipper_postures must not be empty");
+  for (const auto& posture : c.postures) {
+    if (!std::isfinite(posture[0]) || !std::isfinite(posture[1])) {
+      bad("flipper_postures must be finite");
+    }
+  }
+  if (!std::isfinite(c.posture_noise) || c.posture_noise < 0.0) {
+    bad("flipper_posture_noise must be >= 0");
+  }
+  if (!probability(c.flipper_keep_probability)) bad("flipper_keep_probability must be in [0, 1]");
   requirePositive(s.time_limit, "time_limit");
   if (s.time_limit > 24 * 3600.0) bad("time_limit must be at most one day");
   requirePositive(s.goal_radius, "goal_radius");
@@ -54,8 +88,31 @@ PlannerSettings loadPlannerSettings(const std::string& path) {
     f.add("planner", &S::planner);
     f.add("controls_per_step", &S::controls_per_step);
     f.add("use_heuristic", &S::use_heuristic);
+    f.add("progress_by_heuristic", &S::progress_by_heuristic);
     f.add("model", [](const YAML::Node& v, S& s) {
       s.model = physics::modelTypeFromString(v.as<std::string>());
+    });
+    f.add("flipper_control", [](const YAML::Node& v, S& s) {
+      s.flipper_control = flipperControlFromString(v.as<std::string>());
+    });
+    f.add("track_keep_probability",
+          [](const YAML::Node& v, S& s) { s.candidates.track_keep_probability = v.as<double>(); });
+    f.add("track_noise",
+          [](const YAML::Node& v, S& s) { s.candidates.track_noise = v.as<double>(); });
+    f.add("flipper_sampling", [](const YAML::Node& v, S& s) {
+      const std::string mode = v.as<std::string>();
+      if (mode != "postures" && mode != "uniform") {
+        bad("flipper_sampling: unknown mode '" + mode + "' (postures, uniform)");
+      }
+      s.candidates.uniform_flippers = mode == "uniform";
+    });
+    f.add("flipper_postures", [](const YAML::Node& v, S& s) {
+      s.candidates.postures = v.as<std::vector<std::array<double, 2>>>();
+    });
+    f.add("flipper_posture_noise",
+          [](const YAML::Node& v, S& s) { s.candidates.posture_noise = v.as<double>(); });
+    f.add("flipper_keep_probability", [](const YAML::Node& v, S& s) {
+      s.candidates.flipper_keep_probability = v.as<double>();
     });
     f.add("time_limit", &S::time_limit);
     f.add("seed", &S::seed);

@@ -23,6 +23,7 @@
 #include "tracked_planner/physics/simulation.h"
 #include "tracked_planner/planning/candidate_ranker.h"
 #include "tracked_planner/planning/contact_goal.h"
+#include "tracked_planner/planning/control_layout.h"
 #include "tracked_planner/planning/heuristic_samplers.h"
 #include "tracked_planner/planning/physics_propagator.h"
 #include "tracked_planner/planning/physics_state_space.h"
@@ -89,7 +90,8 @@ struct Problem {
 
 // Control sampling: the heuristic's ranked candidates (k per expansion, on `workers` threads),
 // or OMPL's own samplers (k tries per directed sample).
-void setControlSamplers(Problem& p, const PlannerSettings& s,
+void setControlSamplers(Problem& p, const PlannerSettings& s, const ControlLayout& layout,
+                        std::size_t flipper_targets_offset,
                         const std::shared_ptr<const traversability::Heuristic>& heuristic) {
   if (!s.use_heuristic) {
     p.si->setDirectedControlSamplerAllocator(
@@ -99,9 +101,12 @@ void setControlSamplers(Problem& p, const PlannerSettings& s,
     return;
   }
   auto workers = std::make_shared<WorkerPool>(s.workers);
+  CandidateControls candidates(p.cspace->getBounds(), layout.flipperDimensions(), s.candidates,
+                               flipper_targets_offset);
   p.ranker = std::make_unique<CandidateRanker>(
-      p.si.get(), p.space.get(), p.propagator.get(), p.replay.get(), heuristic, s.controls_per_step,
-      static_cast<unsigned>(s.failure_backoff_steps), workers, p.stats);
+      p.si.get(), p.space.get(), p.propagator.get(), p.replay.get(), heuristic,
+      std::move(candidates), s.controls_per_step, static_cast<unsigned>(s.failure_backoff_steps),
+      workers, p.stats);
   p.cspace->setControlSamplerAllocator([r = p.ranker.get()](const oc::ControlSpace* cs) {
     return std::make_shared<HeuristicControlSampler>(cs, r);
   });
@@ -120,11 +125,9 @@ Problem buildProblem(const std::shared_ptr<const octomap::OcTree>& map,
   Problem p;
   p.space = std::make_shared<PhysicsStateSpace>(
       start_sim.snapshotSize(), chassisBounds(*map, s.map_margin), robot.vehicle.groundOffset());
-  p.cspace = std::make_shared<oc::RealVectorControlSpace>(p.space, 2);
-  ob::RealVectorBounds bounds(2);
-  bounds.setLow(-robot.vehicle.track.max_speed);
-  bounds.setHigh(robot.vehicle.track.max_speed);
-  p.cspace->setBounds(bounds);
+  const ControlLayout layout(robot.vehicle, s.flipper_control);
+  p.cspace = std::make_shared<oc::RealVectorControlSpace>(p.space, layout.dimension());
+  p.cspace->setBounds(layout.bounds());
   p.si = std::make_shared<oc::SpaceInformation>(p.space, p.cspace);
 
   auto pool = std::make_shared<SimulationPool>([map, &robot, model = s.model] {
@@ -132,7 +135,7 @@ Problem buildProblem(const std::shared_ptr<const octomap::OcTree>& map,
   });
   p.checks = validationChecksFor(s);
   p.propagator =
-      std::make_shared<PhysicsPropagator>(p.si.get(), p.space.get(), pool, p.checks.health);
+      std::make_shared<PhysicsPropagator>(p.si.get(), p.space.get(), pool, layout, p.checks.health);
   p.replay = std::make_shared<ReplayPropagator>(p.si.get(), p.propagator);
   p.si->setStatePropagator(p.replay);
   p.checker = std::make_shared<PhysicsValidityChecker>(p.si.get(), p.space.get(), p.checks.limits);
@@ -140,7 +143,7 @@ Problem buildProblem(const std::shared_ptr<const octomap::OcTree>& map,
   p.si->setPropagationStepSize(s.propagation_step);
   p.si->setMinMaxControlDuration(static_cast<unsigned>(s.min_control_steps),
                                  static_cast<unsigned>(s.max_control_steps));
-  setControlSamplers(p, s, heuristic);
+  setControlSamplers(p, s, layout, start_sim.snapshotFlipperTargets(), heuristic);
   p.si->setup();
 
   p.start = std::make_unique<ob::ScopedState<>>(p.space);
@@ -153,6 +156,8 @@ Problem buildProblem(const std::shared_ptr<const octomap::OcTree>& map,
   p.pdef->addStartState(*p.start);
   p.goal = std::make_shared<ContactGoal>(p.si, p.space.get(), heuristic->goal(), s.goal_radius,
                                          request.goal_yaw, s.goal_yaw_tolerance_deg * M_PI / 180.0);
+  // The heuristic guides where the tree grows as well as which control it takes.
+  if (s.use_heuristic && s.progress_by_heuristic) p.goal->rankByHeuristic(heuristic);
   p.pdef->setGoal(p.goal);
   p.planner = makePlanner(s.planner, p.si, s.planner_params);
   p.planner->setProblemDefinition(p.pdef);
@@ -228,9 +233,14 @@ void collectTree(const Problem& p, const traversability::Heuristic& heuristic, b
   }
 }
 
-// The solution path as timed chassis poses with the controls that leave them.
-std::vector<PathPoint> pathOf(const PhysicsStateSpace& space, const oc::PathControl& path) {
+// The solution path as timed chassis poses with the controls that leave them. Flipper angles
+// are read from each state restored into `sim`; the targets commanded from a state are those the
+// next state's snapshot holds (as clamped to the joint limits; under `fixed` control, the
+// default posture), and the last state keeps its own.
+std::vector<PathPoint> pathOf(const PhysicsStateSpace& space, const oc::PathControl& path,
+                              physics::Simulation& sim) {
   std::vector<PathPoint> points;
+  const bool flippers = sim.flipperCount() > 0;
   double t = 0.0;
   for (std::size_t i = 0; i < path.getStateCount(); ++i) {
     PathPoint p;
@@ -241,6 +251,13 @@ std::vector<PathPoint> pathOf(const PhysicsStateSpace& space, const oc::PathCont
       p.left = u[0];
       p.right = u[1];
       p.duration = path.getControlDuration(i);
+    }
+    if (flippers) {
+      sim.restore(PhysicsStateSpace::snapshot(path.getState(i)));
+      p.flippers = sim.flipperAngles();
+      sim.restore(
+          PhysicsStateSpace::snapshot(path.getState(std::min(i + 1, path.getStateCount() - 1))));
+      p.flipper_targets = sim.flipperTargets();
     }
     t += p.duration;
     points.push_back(p);
@@ -253,14 +270,15 @@ std::vector<PathPoint> pathOf(const PhysicsStateSpace& space, const oc::PathCont
 void collectResult(const Problem& p, ob::PlannerStatus status, StopReason stop_reason,
                    const std::shared_ptr<const octomap::OcTree>& map,
                    const physics::RobotConfig& robot, const PlanRequest& request,
-                   const traversability::Heuristic& heuristic, PlanResult* result) {
+                   const traversability::Heuristic& heuristic, physics::Simulation& scratch,
+                   PlanResult* result) {
   const PlannerSettings& s = request.settings;
   const bool exact = status == ob::PlannerStatus::EXACT_SOLUTION;
   const bool approximate = status == ob::PlannerStatus::APPROXIMATE_SOLUTION;
   std::string validation_failure;
   if (exact || approximate) {
     const auto& path = *p.pdef->getSolutionPath()->as<oc::PathControl>();
-    result->path = pathOf(*p.space, path);
+    result->path = pathOf(*p.space, path, scratch);
     result->goal_distance_m = p.goal->distanceGoal(path.getState(path.getStateCount() - 1));
     const ValidationResult v =
         validatePlan(map, robot, s.model, *result->start, result->path, heuristic.goal(),
@@ -375,7 +393,8 @@ PlanResult TrackedPlanner::planOrThrow(const PlanRequest& request, const PlanCal
   const ob::PlannerStatus status =
       search(problem, stop, s, callbacks, start_sim.stepTime(), &result);
   collectTree(problem, *heuristic, callbacks.record_motions, &result);
-  collectResult(problem, status, stop.reason(), map_, robot_, request, *heuristic, &result);
+  collectResult(problem, status, stop.reason(), map_, robot_, request, *heuristic, start_sim,
+                &result);
   return result;
 }
 

@@ -54,8 +54,11 @@ struct ForwardToTheBound {
 
   // How often each kept step count comes back from kCalls choices, one candidate each.
   std::map<unsigned, int> keptSteps(unsigned backoff) {
-    CandidateRanker ranker(f.si.get(), f.space.get(), f.propagator.get(), nullptr, heuristic, 1,
-                           backoff, std::make_shared<WorkerPool>(1),
+    CandidateControls candidates(
+        f.si->getControlSpace()->as<oc::RealVectorControlSpace>()->getBounds(), 0,
+        planning::CandidateSampling(), f.sim->snapshotFlipperTargets());
+    CandidateRanker ranker(f.si.get(), f.space.get(), f.propagator.get(), nullptr, heuristic,
+                           std::move(candidates), 1, backoff, std::make_shared<WorkerPool>(1),
                            std::make_shared<SearchStats>());
     oc::Control* u = f.si->allocControl();
     std::map<unsigned, int> counts;

@@ -35,6 +35,15 @@ TEST(PlannerSettings, ImpossibleValuesAreRejected) {
   expectBad([](PlannerSettings& s) { s.min_control_steps = 10, s.max_control_steps = 5; });
   expectBad([](PlannerSettings& s) { s.failure_backoff_steps = -1; });
   expectBad([](PlannerSettings& s) { s.workers = 0; });
+  expectBad([](PlannerSettings& s) { s.candidates.track_keep_probability = 1.5; });
+  expectBad([](PlannerSettings& s) { s.candidates.track_noise = -0.1; });
+  expectBad([](PlannerSettings& s) { s.candidates.postures.clear(); });
+  expectBad([](PlannerSettings& s) { s.candidates.postures[0][1] = std::nan(""); });
+  expectBad([](PlannerSettings& s) { s.candidates.posture_noise = std::nan(""); });
+  expectBad([](PlannerSettings& s) { s.candidates.flipper_keep_probability = -0.5; });
+  EXPECT_THROW(flipperControlFromString("all"), Error);
+  EXPECT_EQ(flipperControlFromString(toString(FlipperControl::kIndependent)),
+            FlipperControl::kIndependent);
 }
 
 TEST(PlannerSettings, UnknownYamlKeysAreRejected) {

@@ -17,7 +17,7 @@ namespace tracked_planner::test {
 
 /// @brief An OMPL control problem over the physical state on `flat`: the robot at the origin,
 /// the physics propagator, the validity checker, 0.1 s propagation steps, chassis positions
-/// bounded by `bounds`.
+/// bounded by `bounds`. Controls are the two track speeds (flippers hold the default posture).
 struct PropagationFixture {
   physics::RobotConfig robot = shippedRobot();
   std::shared_ptr<octomap::OcTree> map = terrain::makeBuiltinWorld("flat", 0.05).tree;
@@ -42,7 +42,9 @@ struct PropagationFixture {
     auto pool = std::make_shared<planning::SimulationPool>([this, model] {
       return std::make_unique<physics::Simulation>(map, robot.vehicle, model, robot.world);
     });
-    propagator = std::make_shared<planning::PhysicsPropagator>(si.get(), space.get(), pool);
+    propagator = std::make_shared<planning::PhysicsPropagator>(
+        si.get(), space.get(), pool,
+        planning::ControlLayout(robot.vehicle, planning::FlipperControl::kFixed));
     si->setStatePropagator(propagator);
     si->setStateValidityChecker(std::make_shared<planning::PhysicsValidityChecker>(
         si.get(), space.get(), planning::ValidityLimits()));

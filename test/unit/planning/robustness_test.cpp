@@ -15,6 +15,7 @@
 
 #include "planning_test_utils.h"
 #include "tracked_planner/physics/simulation.h"
+#include "tracked_planner/planning/control_layout.h"
 #include "tracked_planner/planning/physics_propagator.h"
 #include "tracked_planner/planning/physics_state_space.h"
 #include "tracked_planner/planning/physics_validity_checker.h"
@@ -100,17 +101,15 @@ struct Search {
         sim.snapshotSize(),
         Eigen::AlignedBox3d(Eigen::Vector3d(-3, -4, -1), Eigen::Vector3d(8, 4, 2)),
         robot.vehicle.groundOffset());
-    auto cspace = std::make_shared<oc::RealVectorControlSpace>(space, 2);
-    ob::RealVectorBounds b(2);
-    b.setLow(-robot.vehicle.track.max_speed);
-    b.setHigh(robot.vehicle.track.max_speed);
-    cspace->setBounds(b);
+    const ControlLayout layout(robot.vehicle, FlipperControl::kPairs);
+    auto cspace = std::make_shared<oc::RealVectorControlSpace>(space, layout.dimension());
+    cspace->setBounds(layout.bounds());
     si = std::make_shared<oc::SpaceInformation>(space, cspace);
     auto pool = std::make_shared<SimulationPool>([this] {
       return std::make_unique<physics::Simulation>(map, robot.vehicle, physics::ModelType::kSurface,
                                                    robot.world);
     });
-    propagator = std::make_shared<PhysicsPropagator>(si.get(), space.get(), pool);
+    propagator = std::make_shared<PhysicsPropagator>(si.get(), space.get(), pool, layout);
     checker = std::make_shared<PhysicsValidityChecker>(si.get(), space.get(), ValidityLimits());
     si->setStatePropagator(propagator);
     si->setStateValidityChecker(checker);
