@@ -44,7 +44,7 @@ help:
 	@echo "  format-check     fail if a C++ source is not clang-formatted"
 	@echo "  rviz-snapshot    the demo in rviz under Xvfb -> demo_out/rviz.png"
 	@echo "  bench            quick planner matrix (~10 min) -> bench/results/, bench/RESULTS.md"
-	@echo "  bench-planner    heuristic against OMPL's sampler on step and stairs (~25 min)"
+	@echo "  bench-planner    heuristic against OMPL's sampler, flipper scenarios, 20 seeds (~1 h)"
 	@echo "  bench-threads    thread scaling, k = 4, 8, 16 on 1 and 2 workers (~2 min)"
 	@echo "  bench-full       the whole matrix (hours)"
 	@echo "  bench-heuristic  terrain heuristic micro-benchmarks, one core"
@@ -111,26 +111,23 @@ rviz-snapshot: build deps-viewer
 	@mkdir -p $(ROOT)/demo_out
 	@$(SETUP) && bash $(ROOT)/scripts/rviz_snapshot.sh $(ROOT)/demo_out/rviz.png
 
-# Planner benchmark: heuristic k = 8 (on 1 and on 2 workers) against OMPL's sampler, side by
-# side: five seeds on step and stairs, then twenty on step, whose per-seed times spread over two
-# orders of magnitude (about 25 minutes in all). Benchmarks run from the repository root with
-# repo-relative paths, so the commands recorded in bench/RESULTS.md reproduce anywhere.
+# Planner benchmark (issue 17's acceptance): heuristic k = 8 (on 1 and on 2 workers) against
+# OMPL's sampler, side by side, 20 seeds of 60 s on the flippered robot's scenarios (stairs up
+# and down, a 0.25 m step, a 0.3 m gap, rescue): about an hour, most of it OMPL's sampler
+# timing out on the stairs. Benchmarks run from the repository root with repo-relative paths,
+# so the commands recorded in bench/RESULTS.md reproduce anywhere.
 BENCH_OUT := bench/results
 BENCH_REPORT := /usr/bin/python3 scripts/bench_report.py
+BENCH_PLANNER_SCENARIOS ?= stairs-up,stairs-down,step-25cm,gap-30cm,rescue
 BENCH_PLANNER_ARGS ?= --planners kpiece --k none,8 --workers 1,2 --models surface \
                       --time-limit 60 --no-chain-check
 bench-planner: build
 	cd $(ROOT) && mkdir -p $(BENCH_OUT) && \
-	$(CLI) bench --scenarios step,stairs --seeds 5 $(BENCH_PLANNER_ARGS) \
+	$(CLI) bench --scenarios $(BENCH_PLANNER_SCENARIOS) --seeds 20 $(BENCH_PLANNER_ARGS) \
 	  --out $(BENCH_OUT)/planner_results.json && \
 	$(BENCH_REPORT) $(BENCH_OUT)/planner_results.json --markdown bench/RESULTS.md \
 	  --section planner \
-	  --title "Planner: heuristic-guided KPIECE1 against OMPL's own sampler (make bench-planner)" && \
-	$(CLI) bench --scenarios step --seeds 20 $(BENCH_PLANNER_ARGS) \
-	  --out $(BENCH_OUT)/planner_step20_results.json && \
-	$(BENCH_REPORT) $(BENCH_OUT)/planner_step20_results.json --markdown bench/RESULTS.md \
-	  --section planner20 \
-	  --title "Planner on step, 20 seeds (make bench-planner)"
+	  --title "Planner: heuristic-guided KPIECE1 against OMPL's own sampler (make bench-planner)"
 
 # The side-by-side benchmark matrix: every run a real plan in its own process, raw JSON and
 # plots in bench/results/, tables in bench/RESULTS.md (with the command).
