@@ -12,6 +12,7 @@
 #include "tracked_planner/planning/candidate_controls.h"
 #include "tracked_planner/planning/contact_goal.h"
 #include "tracked_planner/planning/control_layout.h"
+#include "tracked_planner/planning/scenarios.h"
 #include "tracked_planner/planning/tracked_planner.h"
 #include "tracked_planner/terrain/builtin_worlds.h"
 
@@ -153,6 +154,44 @@ TEST(FlipperPlanning, PlansCarryFlipperCommandsAndAngles) {
     EXPECT_TRUE(p.flipper_targets.empty());
     EXPECT_TRUE(p.flippers.empty());
   }
+}
+
+PlanResult planScenario(const LoadedScenario& sc, const physics::RobotConfig& robot,
+                        std::uint32_t seed) {
+  PlanRequest r;
+  r.start = sc.scenario.start;
+  r.goal = sc.scenario.goal;
+  r.settings = test::shippedPlannerSettings();
+  r.settings.seed = seed;
+  r.settings.time_limit = 60.0;
+  r.settings.goal_radius = sc.scenario.goal_radius;
+  TrackedPlanner planner(sc.map, robot, test::shippedTraversability());
+  return planner.plan(r);
+}
+
+// Issue 17's acceptance: the flippered robot plans up and down the standard stairs, onto the
+// 0.25 m step and across the 0.3 m gap, exactly and validated, within the time limit (the
+// bench solves every one of 20 seeds in a median 1.3-3.2 s; these are seed 1).
+TEST(FlipperPlanning, StandardStairsUpAndDownAStepAndAGapAreSolvedAndValidated) {
+  for (const char* name : {"stairs-up", "stairs-down", "step-25cm", "gap-30cm"}) {
+    const LoadedScenario sc = loadScenario(name);
+    const PlanResult result = planScenario(sc, test::shippedRobot(), 1);
+    ASSERT_EQ(result.status, Status::kExactSolution) << name << ": " << result.message;
+    EXPECT_TRUE(result.validated) << name << ": " << result.message;
+    EXPECT_LE(result.validation_goal_distance_m, sc.scenario.goal_radius) << name;
+  }
+}
+
+// The flipper-less robot keeps planning what it planned before.
+TEST(FlipperPlanning, TheFlipperlessRobotStillPlansALowStep) {
+  LoadedScenario sc;
+  const terrain::BuiltinWorld world = terrain::makeBuiltinWorld("step:h=0.10", 0.05);
+  sc.map = world.tree;
+  sc.scenario.start = world.start;
+  sc.scenario.goal = world.goal;
+  const PlanResult result = planScenario(sc, flipperless(), 1);
+  ASSERT_EQ(result.status, Status::kExactSolution) << result.message;
+  EXPECT_TRUE(result.validated) << result.message;
 }
 
 }  // namespace
