@@ -13,7 +13,6 @@ CandidateControls::CandidateControls(const ompl::base::RealVectorBounds& bounds,
       targets_offset_(targets_offset) {}
 
 void CandidateControls::draw(const double* source, double* u, ompl::RNG& rng) const {
-  const unsigned dims = 2 + flipper_dims_;
   // A snapshot's header holds the commanded left and right speeds at [1] and [2].
   const bool keep_tracks = rng.uniform01() < sampling_.track_keep_probability;
   for (unsigned d = 0; d < 2; ++d) {
@@ -21,10 +20,9 @@ void CandidateControls::draw(const double* source, double* u, ompl::RNG& rng) co
                                     bounds_.low[d], bounds_.high[d])
                        : rng.uniformReal(bounds_.low[d], bounds_.high[d]);
   }
-  const unsigned flipper_dims = flipper_dims_;
-  if (flipper_dims == 0) return;
+  if (flipper_dims_ == 0) return;
   if (sampling_.uniform_flippers || sampling_.postures.empty()) {
-    for (unsigned d = 2; d < dims; ++d)
+    for (unsigned d = 2; d < 2 + flipper_dims_; ++d)
       u[d] = rng.uniformReal(bounds_.low[d], bounds_.high[d]);
     return;
   }
@@ -33,8 +31,8 @@ void CandidateControls::draw(const double* source, double* u, ompl::RNG& rng) co
   const bool keep = rng.uniform01() < sampling_.flipper_keep_probability;
   const std::size_t posture =
       static_cast<std::size_t>(rng.uniformInt(0, static_cast<int>(sampling_.postures.size()) - 1));
-  for (unsigned d = 0; d < flipper_dims; ++d) {
-    const unsigned flipper = flipper_dims == 2 ? 2 * d : d;
+  for (unsigned d = 0; d < flipper_dims_; ++d) {
+    const unsigned flipper = flipper_dims_ == 2 ? 2 * d : d;
     const double value = keep ? held[flipper]
                               : sampling_.postures[posture][flipper / 2] +
                                     rng.gaussian(0.0, sampling_.posture_noise);
