@@ -32,6 +32,9 @@ class ControlLayout {
   std::vector<double> flipperTargets(const double* u) const;
 
  private:
+  /// The control dimension holding flipper `flipper`'s target ([fl, fr, rl, rr]).
+  unsigned dimensionOf(unsigned flipper) const;
+
   double max_speed_;
   std::vector<double> lower_;  ///< per flipper dimension (rad)
   std::vector<double> upper_;

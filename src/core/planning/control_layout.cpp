@@ -28,17 +28,24 @@ ompl::base::RealVectorBounds ControlLayout::bounds() const {
   return b;
 }
 
-std::vector<double> ControlLayout::flipperTargets(const double* u) const {
-  if (flipperDimensions() == 0) return {};
-  if (flipperDimensions() == 2) return {u[2], u[2], u[3], u[3]};
-  return {u[2], u[3], u[4], u[5]};
+unsigned ControlLayout::dimensionOf(unsigned flipper) const {
+  return 2 + (flipperDimensions() == 2 ? flipper / 2 : flipper);
 }
 
+std::vector<double> ControlLayout::flipperTargets(const double* u) const {
+  std::vector<double> targets;
+  if (flipperDimensions() == 0) return targets;
+  for (unsigned f = 0; f < 4; ++f)
+    targets.push_back(u[dimensionOf(f)]);
+  return targets;
+}
+
+// Runs every propagation step: no allocation.
 void ControlLayout::apply(const double* u, physics::Simulation& sim) const {
   sim.setTrackSpeeds(u[0], u[1]);
-  const std::vector<double> targets = flipperTargets(u);
-  for (std::size_t f = 0; f < targets.size(); ++f)
-    sim.setFlipperTarget(static_cast<int>(f), targets[f]);
+  if (flipperDimensions() == 0) return;
+  for (unsigned f = 0; f < 4; ++f)
+    sim.setFlipperTarget(static_cast<int>(f), u[dimensionOf(f)]);
 }
 
 }  // namespace tracked_planner::planning

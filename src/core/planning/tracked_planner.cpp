@@ -255,9 +255,10 @@ std::vector<PathPoint> pathOf(const PhysicsStateSpace& space, const oc::PathCont
     if (flippers) {
       sim.restore(PhysicsStateSpace::snapshot(path.getState(i)));
       p.flippers = sim.flipperAngles();
-      sim.restore(
-          PhysicsStateSpace::snapshot(path.getState(std::min(i + 1, path.getStateCount() - 1))));
-      p.flipper_targets = sim.flipperTargets();
+      const double* next =
+          PhysicsStateSpace::snapshot(path.getState(std::min(i + 1, path.getStateCount() - 1)));
+      const double* targets = next + sim.snapshotFlipperTargets();
+      p.flipper_targets.assign(targets, targets + sim.flipperCount());
     }
     t += p.duration;
     points.push_back(p);
