@@ -151,6 +151,8 @@ if(CATKIN_ENABLE_TESTING)
     string(REGEX REPLACE "_rostest$" "" name ${name})
     add_rostest_gtest(rostest_${name} test/ros/${name}.test ${src})
     target_compile_options(rostest_${name} PRIVATE ${TP_WARNINGS})
+    target_compile_definitions(rostest_${name} PRIVATE
+      TP_SOURCE_DIR="${TP_REPO_DIR}" TP_SHARED_DATA_DIR="${TP_SHARED_DATA_DIR}")
     target_link_libraries(rostest_${name} tracked_planner_ros)
     add_dependencies(rostest_${name} tracked_planner_node map_publisher_node
                      tp_python_msg_bindings ${PROJECT_NAME}_generate_messages)
