@@ -174,7 +174,7 @@ endif()
 
 # ---------------------------------------------------------------------------------------------
 # Benchmarks (bench/NAME/*.cpp -> bench_NAME); built on demand by `make bench-*`.
-foreach(bench physics heuristic planner)
+foreach(bench physics heuristic planner map)
   file(GLOB bench_srcs CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/bench/${bench}/*.cpp)
   if(bench_srcs AND benchmark_FOUND)
     add_executable(bench_${bench} EXCLUDE_FROM_ALL ${bench_srcs})

@@ -29,7 +29,7 @@ APT_PACKAGES := \
 VIEWER_PACKAGES := rviz xvfb imagemagick
 
 .PHONY: all help deps deps-viewer deps-format ws build target test demo rviz-snapshot format format-check \
-        clean bench-heuristic bench-planner bench-physics test-sanitize fuzz-build fuzz bench \
+        clean bench-heuristic bench-map bench-planner bench-physics test-sanitize fuzz-build fuzz bench \
         bench-threads bench-full bench-cli
 
 all: build
@@ -48,6 +48,7 @@ help:
 	@echo "  bench-threads    thread scaling, k = 4, 8, 16 on 1 and 2 workers (~2 min)"
 	@echo "  bench-full       the whole matrix (hours)"
 	@echo "  bench-heuristic  terrain heuristic micro-benchmarks, one core"
+	@echo "  bench-map        map pipeline (load, conditioning, graph) on the real and a 1e6-point scan"
 	@echo "  bench-physics    track model benchmarks, one core"
 	@echo "  test-sanitize    every gtest binary under ASan + UBSan in .ws_sanitize/"
 	@echo "  fuzz             each libFuzzer target for FUZZ_SECONDS (60) in .ws_fuzz/"
@@ -168,6 +169,11 @@ bench-full: bench-cli
 bench-heuristic: deps ws
 	cd $(WS) && catkin_make $(CMAKE_ARGS) -j$(JOBS) bench_heuristic
 	taskset -c 0 $(WS)/devel/lib/tracked_planner/bench_heuristic $(BENCH_ARGS)
+
+# Map pipeline benchmark (PCD read, octree, conditioning, graph), pinned to one core.
+bench-map: deps ws
+	cd $(WS) && catkin_make $(CMAKE_ARGS) -j$(JOBS) bench_map
+	taskset -c 0 $(WS)/devel/lib/tracked_planner/bench_map $(BENCH_ARGS)
 
 # Physics benchmark (both track models, flat and rubble, 20/40/80 elements), one core.
 bench-physics: deps ws

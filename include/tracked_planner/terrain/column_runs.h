@@ -1,7 +1,7 @@
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
-#include <unordered_map>
 #include <utility>
 #include <vector>
 
@@ -10,37 +10,71 @@
 namespace tracked_planner::terrain {
 
 /// @brief The occupied cells of an octree as sorted, merged vertical key runs per (x, y) key
-/// column: "what is occupied here and just above or below" in O(runs per column) instead of an
-/// octree descent per cell.
+/// column on a dense grid over the occupied extent: "what is occupied here and just above or
+/// below" in O(runs per column) instead of an octree descent per cell.
 class ColumnRuns {
  public:
   /// @brief An inclusive range of z keys.
   using Run = std::pair<int, int>;
 
-  /// @brief Collects the occupied leaves of `tree` (pruned ones expanded to cells).
+  /// @brief The runs of one column, lowest first.
+  class Span {
+   public:
+    Span(const Run* begin, const Run* end) : begin_(begin), end_(end) {}
+    const Run* begin() const { return begin_; }
+    const Run* end() const { return end_; }
+    std::size_t size() const { return static_cast<std::size_t>(end_ - begin_); }
+    bool empty() const { return begin_ == end_; }
+    const Run& operator[](std::size_t i) const { return begin_[i]; }
+
+   private:
+    const Run* begin_;
+    const Run* end_;
+  };
+
+  /// @brief Collects the occupied leaves of `tree` (pruned ones expanded to cells). Throws
+  /// Error(kInvalidInput) when the occupied (x, y) extent needs more than 2^26 columns.
   explicit ColumnRuns(const octomap::OcTree& tree);
 
   /// @brief True if the cell with keys (x, y, z) is occupied.
   bool occupied(int x, int y, int z) const;
 
-  /// @brief The runs of column (x, y), lowest first; empty for an empty column.
-  const std::vector<Run>& runs(int x, int y) const;
-
-  /// @brief Every non-empty column: its (x, y) keys packed by pack(), and its runs.
-  const std::unordered_map<std::uint64_t, std::vector<Run>>& columns() const { return runs_; }
-
-  /// @brief The map key of column (x, y).
-  static std::uint64_t pack(int x, int y) {
-    return static_cast<std::uint64_t>(static_cast<std::uint32_t>(x)) << 32 |
-           static_cast<std::uint32_t>(y);
+  /// @brief The runs of column (x, y), lowest first; empty for an empty column or one off the
+  /// grid.
+  Span runs(int x, int y) const {
+    if (!contains(x, y)) return {nullptr, nullptr};
+    const std::size_t c = index(x, y);
+    return {runs_.data() + begin_[c], runs_.data() + begin_[c + 1]};
   }
-  /// @brief The x key of a packed column.
-  static int unpackX(std::uint64_t id) { return static_cast<int>(id >> 32); }
-  /// @brief The y key of a packed column.
-  static int unpackY(std::uint64_t id) { return static_cast<int>(id & 0xffffffffu); }
+
+  /// @brief Lowest x key of the grid (keys x0 .. x0 + sizeX() - 1).
+  int x0() const { return x0_; }
+  /// @brief Lowest y key of the grid.
+  int y0() const { return y0_; }
+  /// @brief Columns along x; 0 for a map without occupied cells.
+  int sizeX() const { return nx_; }
+  /// @brief Columns along y.
+  int sizeY() const { return ny_; }
+  /// @brief Occupied cells in all runs.
+  std::size_t numCells() const { return cells_; }
+  /// @brief True when every leaf of the tree was occupied at the clamping maximum, as the
+  /// loaders make them (no free leaves, no other occupancy values).
+  bool onlyFullyOccupied() const { return only_fully_occupied_; }
 
  private:
-  std::unordered_map<std::uint64_t, std::vector<Run>> runs_;
+  bool contains(int x, int y) const {
+    return x >= x0_ && y >= y0_ && x < x0_ + nx_ && y < y0_ + ny_;
+  }
+  std::size_t index(int x, int y) const {
+    return static_cast<std::size_t>(x - x0_) * static_cast<std::size_t>(ny_) +
+           static_cast<std::size_t>(y - y0_);
+  }
+
+  int x0_ = 0, y0_ = 0, nx_ = 0, ny_ = 0;
+  std::size_t cells_ = 0;
+  bool only_fully_occupied_ = true;
+  std::vector<std::uint32_t> begin_;  // nx * ny + 1 offsets into runs_
+  std::vector<Run> runs_;
 };
 
 }  // namespace tracked_planner::terrain

@@ -7,6 +7,7 @@
 
 #include "tracked_planner/common/status.h"
 #include "tracked_planner/terrain/column_runs.h"
+#include "tracked_planner/terrain/octree_edit.h"
 
 namespace tracked_planner::terrain {
 namespace {
@@ -57,7 +58,6 @@ ConditioningReport conditionMap(octomap::OcTree& tree, const ConditioningSetting
   }
   ConditioningReport report;
   const ColumnRuns columns(tree);
-  const double max_log = tree.getClampingThresMaxLog();
   const int depth_cells =
       static_cast<int>(std::ceil(settings.solid_depth / tree.getResolution() - 1e-9));
   auto key = [](int x, int y, int z) {
@@ -65,45 +65,70 @@ ConditioningReport conditionMap(octomap::OcTree& tree, const ConditioningSetting
                               static_cast<octomap::key_type>(z));
   };
   // Decisions are taken on the map as it came, so the result does not depend on the order in
-  // which columns are visited; the tree is then rebuilt from the new runs (octomap's
-  // deleteNode() on a pruned leaf leaves children it then asserts on).
-  std::vector<octomap::OcTreeKey> cells;
-  std::size_t before = 0;
-  for (const auto& [id, runs] : columns.columns()) {
-    const int x = ColumnRuns::unpackX(id), y = ColumnRuns::unpackY(id);
-    int below_top = std::numeric_limits<int>::min();  // top of the (new) run below
-    for (std::size_t r = 0; r < runs.size(); ++r) {
-      const auto [bottom, old_top] = runs[r];
-      before += static_cast<std::size_t>(old_top - bottom + 1);
-      int top = old_top;
-      if (settings.drop_isolated && isolatedTop(columns, x, y, top)) {
-        ++report.dropped;
-        if (top == bottom) continue;  // the run was that one cell
-        --top;
-      } else if (settings.smooth_tops) {
-        const int median = medianTop(columns, x, y, top);
-        // Raising must leave a free cell under the run above.
-        if (median < top ||
-            (median > top && (r + 1 == runs.size() || runs[r + 1].first > top + 2))) {
-          ++report.moved;
-          top = median;
+  // which columns are visited. Each column's new cells are compared with its old ones; a map
+  // as the loaders make it (every leaf occupied at the clamping maximum) gets only the
+  // difference, any other is rebuilt from the new cells (its values become the maximum).
+  const bool rebuild = !columns.onlyFullyOccupied();
+  std::vector<octomap::OcTreeKey> add, remove, cells;
+  std::vector<int> new_z;  // this column's new cells, ascending
+  for (int x = columns.x0(); x < columns.x0() + columns.sizeX(); ++x) {
+    for (int y = columns.y0(); y < columns.y0() + columns.sizeY(); ++y) {
+      const ColumnRuns::Span runs = columns.runs(x, y);
+      if (runs.empty()) continue;
+      new_z.clear();
+      int below_top = std::numeric_limits<int>::min();  // top of the (new) run below
+      for (std::size_t r = 0; r < runs.size(); ++r) {
+        const auto [bottom, old_top] = runs[r];
+        int top = old_top;
+        if (settings.drop_isolated && isolatedTop(columns, x, y, top)) {
+          ++report.dropped;
+          if (top == bottom) continue;  // the run was that one cell
+          --top;
+        } else if (settings.smooth_tops) {
+          const int median = medianTop(columns, x, y, top);
+          // Raising must leave a free cell under the run above.
+          if (median < top ||
+              (median > top && (r + 1 == runs.size() || runs[r + 1].first > top + 2))) {
+            ++report.moved;
+            top = median;
+          }
+        }
+        // Down to depth_cells below the top, not into the run below.
+        const int low = std::max({std::min(bottom, top - depth_cells + 1), below_top + 1});
+        for (int z = low; z <= top; ++z)
+          new_z.push_back(z);
+        below_top = top;
+      }
+      report.cells_after += new_z.size();
+      if (rebuild) {
+        for (const int z : new_z)
+          cells.push_back(key(x, y, z));
+      }
+      // Both sorted: a merge gives the cells to add and those to remove.
+      auto n = new_z.begin();
+      for (const auto& [lo, hi] : runs) {
+        for (int z = lo; z <= hi; ++z) {
+          while (n != new_z.end() && *n < z)
+            add.push_back(key(x, y, *n++));
+          if (n != new_z.end() && *n == z) {
+            ++n;
+          } else {
+            remove.push_back(key(x, y, z));
+          }
         }
       }
-      // Down to depth_cells below the top, not into the run below.
-      const int low = std::max({std::min(bottom, top - depth_cells + 1), below_top + 1});
-      for (int z = low; z <= top; ++z)
-        cells.push_back(key(x, y, z));
-      below_top = top;
+      for (; n != new_z.end(); ++n)
+        add.push_back(key(x, y, *n));
     }
   }
-  report.cells_before = before;
-  report.cells_after = cells.size();
-  if (report.dropped == 0 && report.moved == 0 && cells.size() == before) return report;
-  tree.clear();
-  for (const auto& k : cells)
-    tree.setNodeValue(k, max_log, /*lazy_eval=*/true);
-  tree.updateInnerOccupancy();
-  tree.prune();
+  report.cells_before = columns.numCells();
+  if (add.empty() && remove.empty()) return report;  // unchanged, values and all
+  if (rebuild) {
+    tree.clear();
+    editCells(tree, cells, {});
+  } else {
+    editCells(tree, add, remove);
+  }
   return report;
 }
 
