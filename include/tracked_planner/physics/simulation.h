@@ -37,10 +37,12 @@ class Simulation {
 
   /// @brief Puts the robot with its ground contact point at (x, y, ground_z), heading `yaw`, its
   /// flippers at their targets, and lets it settle for WorldSettings::settle_time with the
-  /// tracks stopped.
+  /// tracks stopped. A level pose that penetrates the terrain (higher ground under the
+  /// footprint: a step's edge, a scan's bump) is raised in 1 cm steps, at most 0.2 m, until no
+  /// geom penetrates more than 2 cm, and the robot drops from there while settling.
   ///
-  /// Throws Error(kInvalidStart) if the pose is not finite, off the map, inside the terrain, or
-  /// the robot finds no ground / becomes unstable while settling.
+  /// Throws Error(kInvalidStart) if the pose is not finite, off the map, inside the terrain
+  /// (deeper than that), or the robot finds no ground / becomes unstable while settling.
   void placeRobot(double x, double y, double ground_z, double yaw);
 
   /// @brief Doubles before the first body in a snapshot.

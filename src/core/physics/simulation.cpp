@@ -17,6 +17,13 @@ constexpr size_t kHeader = Simulation::kSnapshotHeader;
 constexpr size_t kPerBody = Simulation::kSnapshotPerBody;
 // A flipper this close to a joint stop (rad) is reported as at its limit.
 constexpr double kFlipperLimitMargin = 0.01;
+// How far (m) placeRobot() raises a level start pose that penetrates the terrain, and in what
+// steps. 0.2 m lets the default robot start at the foot of a 0.25 m step facing it; a start
+// deeper inside the terrain stays invalid.
+constexpr double kMaxStartLift = 0.2;
+constexpr double kStartLiftStep = 0.01;
+// Deeper penetration (m) than this of a robot geom makes a start pose "inside the terrain".
+constexpr double kMaxStartPenetration = 0.02;
 
 [[noreturn]] void invalidStart(const std::string& what) {
   throw Error(Status::kInvalidStart, what);
@@ -94,24 +101,36 @@ void Simulation::placeRobot(double x, double y, double ground_z, double yaw) {
   }
   Eigen::Isometry3d base = Eigen::Isometry3d::Identity();
   base.linear() = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
-  // A few millimetres of clearance so a correct start does not begin in penetration.
-  base.translation() = Eigen::Vector3d(x, y, ground_z + vehicle_.groundOffset() + 0.005);
-  setBaseline(base);
+  // Deepest penetration of any robot geom into the terrain at the current baseline.
+  std::vector<dContactGeom> contacts(16);
+  const auto deepest = [&] {
+    double depth = 0.0;
+    for (dGeomID g : vehicle_model_->geoms()) {
+      const int n = dCollide(g, terrain_->geom(), 16, contacts.data(), sizeof(dContactGeom));
+      for (int i = 0; i < n; ++i)
+        depth = std::max(depth, static_cast<double>(contacts[i].depth));
+    }
+    return depth;
+  };
+  // A level pose that penetrates (terrain higher than the placed height under the footprint:
+  // a step's edge, a bump of a scan) is raised until it does not and the robot drops from there
+  // while settling, as a robot put down there would come to rest.
+  double lift = 0.0;
+  for (;;) {
+    // A few millimetres of clearance so a correct start does not begin in penetration.
+    base.translation() = Eigen::Vector3d(x, y, ground_z + vehicle_.groundOffset() + 0.005 + lift);
+    setBaseline(base);
+    if (deepest() <= kMaxStartPenetration) break;
+    if (lift + kStartLiftStep > kMaxStartLift + 1e-9) {
+      std::ostringstream msg;
+      msg << "start pose (" << x << ", " << y << ", " << ground_z
+          << ") puts the robot inside the terrain";
+      invalidStart(msg.str());
+    }
+    lift += kStartLiftStep;
+  }
   vehicle_model_->setTrackSpeeds(0.0, 0.0);
   vehicle_model_->setSetpoints(0.0, 0.0);
-  // Inside the terrain: any robot geom penetrating a voxel deeper than a couple of centimetres.
-  std::vector<dContactGeom> contacts(16);
-  for (dGeomID g : vehicle_model_->geoms()) {
-    const int n = dCollide(g, terrain_->geom(), 16, contacts.data(), sizeof(dContactGeom));
-    for (int i = 0; i < n; ++i) {
-      if (contacts[i].depth > 0.02) {
-        std::ostringstream msg;
-        msg << "start pose (" << x << ", " << y << ", " << ground_z
-            << ") puts the robot inside the terrain";
-        invalidStart(msg.str());
-      }
-    }
-  }
   if (robotInsideTerrain()) invalidStart("start pose puts the robot inside the terrain");
   const int steps = static_cast<int>(std::ceil(settings_.settle_time / settings_.step - 1e-9));
   for (int i = 0; i < steps; ++i)
