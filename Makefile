@@ -175,7 +175,8 @@ bench-map: deps ws
 	cd $(WS) && catkin_make $(CMAKE_ARGS) -j$(JOBS) bench_map
 	taskset -c 0 $(WS)/devel/lib/tracked_planner/bench_map $(BENCH_ARGS)
 
-# Physics benchmark (both track models, flat and rubble, 20/40/80 elements), one core.
+# Physics benchmark (both track models on flat, rubble, stairs and scanned floors; 20/40/80
+# elements), one core.
 bench-physics: deps ws
 	cd $(WS) && catkin_make $(CMAKE_ARGS) -j$(JOBS) bench_physics
 	taskset -c 0 $(WS)/devel/lib/tracked_planner/bench_physics $(BENCH_ARGS)
