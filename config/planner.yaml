@@ -1,7 +1,10 @@
 # Planner settings (mirrors planning::PlannerSettings; every key optional).
 planner:
   planner: kpiece            # kpiece | rrt | sst | est | pdst
-  controls_per_step: 8       # k: simulated candidates ranked by the heuristic per expansion
+  controls_per_step: 16      # k: candidates ranked by the heuristic per expansion
+  candidate_evaluation: lazy # lazy (in the order of a kinematic prediction's h) | all (k each time)
+  lazy_slack: 0.3            # lazy stops when best simulated h <= next predicted h + slack x its predicted progress
+  candidate_batch: 1         # lazy candidates simulated per round, on `workers` threads
   use_heuristic: true        # false: OMPL's own control samplers
   progress_by_heuristic: true  # with the heuristic, planners measure progress by h (KPIECE1's cells)
   flipper_control: pairs     # pairs (front, rear targets) | independent (four) | fixed (default posture)

@@ -271,9 +271,10 @@ TEST_F(PlannerNodeTest, ActionCancelStopsThePlan) {
   ASSERT_TRUE(client.waitForServer(ros::Duration(10.0)));
   // Cancelled as soon as the server accepts it. A cancel sent before that acknowledgement races
   // inside actionlib's client: a status message the server published before it saw the goal,
-  // arriving after the cancel, marks the goal LOST (seen once in CI under load). 1024
-  // candidates per expansion keep the plan from finishing before the cancel arrives.
+  // arriving after the cancel, marks the goal LOST (seen once in CI under load). A goal radius
+  // of 1 mm, which no motion ends in, keeps the plan from finishing before the cancel arrives.
   auto goal = actionGoal();
+  goal.goal_radius = 0.001;
   goal.controls_per_step = 1024;
   std::atomic<bool> active{false};
   client.sendGoal(goal, {}, [&] { active = true; });
@@ -288,20 +289,21 @@ TEST_F(PlannerNodeTest, ActionCancelStopsThePlan) {
   expectGoodPath(callPlan(goodRequest()), world().start[0], world().start[1]);
 }
 
-// Cancel in the middle of a search whose expansions each take many seconds: the result (the
-// best partial path, marked approximate) must arrive within a second of the cancel.
+// Cancel in the middle of a search that cannot reach its goal: the result (the best partial
+// path, marked approximate) must arrive within a second of the cancel.
 TEST_F(PlannerNodeTest, ActionCancelMidSearchReturnsWithinASecond) {
   actionlib::SimpleActionClient<tracked_planner::PlanAction> client("/tracked_planner/plan_action",
                                                                     false);
   ASSERT_TRUE(client.waitForServer(ros::Duration(10.0)));
   auto goal = actionGoal();
+  goal.goal_radius = 0.001;  // unreachable: the search runs until the cancel
   goal.controls_per_step = 1024;
   std::atomic<bool> searching{false};
   client.sendGoal(goal, {}, {}, [&](const tracked_planner::PlanFeedbackConstPtr&) {
     searching = true;  // the first feedback comes when the search starts
   });
   ASSERT_TRUE(waitFor([&] { return searching.load(); }, 20.0));
-  ros::Duration(1.5).sleep();  // well inside the first expansion
+  ros::Duration(1.5).sleep();  // in the middle of the search
   const auto t0 = std::chrono::steady_clock::now();
   client.cancelGoal();
   ASSERT_TRUE(client.waitForResult(ros::Duration(20.0)));

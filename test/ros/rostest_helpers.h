@@ -44,10 +44,11 @@ inline tracked_planner::Plan::Request requestFor(const terrain::BuiltinWorld& wo
   return req;
 }
 
-/// @brief `req` made a request that cannot finish soon: 1024 candidates simulated per
-/// expansion, stopped by `time_limit`.
+/// @brief `req` made a request that cannot finish before `time_limit`: a goal radius of 1 mm,
+/// which no motion ends in, and 1024 candidates per expansion.
 inline tracked_planner::Plan::Request slowed(tracked_planner::Plan::Request req,
                                              double time_limit) {
+  req.goal_radius = 0.001;
   req.controls_per_step = 1024;
   req.time_limit = time_limit;
   return req;

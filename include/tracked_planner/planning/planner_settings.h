@@ -42,8 +42,14 @@ struct CandidateSampling {
 /// @brief Planner parameters; `config/planner.yaml` mirrors them (section `planner:`).
 struct PlannerSettings {
   std::string planner = "kpiece";  ///< kpiece, rrt, sst, est or pdst
-  int controls_per_step = 8;       ///< k: candidates ranked by the heuristic per expansion
-  bool use_heuristic = true;       ///< false: OMPL's own control samplers
+  int controls_per_step = 16;      ///< k: candidates ranked by the heuristic per expansion
+  /// Simulate the k candidates lazily, in the order of the h a kinematic prediction gives
+  /// (MotionPredictor), stopping once the best simulated h is no worse than the next one's
+  /// prediction (less `lazy_slack` of its predicted progress); false simulates all k.
+  bool lazy_candidates = true;
+  double lazy_slack = 0.3;    ///< in [0, 1]: 0 stops only when no prediction is better
+  int candidate_batch = 1;    ///< lazy candidates simulated per round (on `workers` threads)
+  bool use_heuristic = true;  ///< false: OMPL's own control samplers
   /// With the heuristic: planners measure progress by h (ContactGoal::rankByHeuristic), so
   /// KPIECE1 grows its tree where the terrain graph says the goal is nearest.
   bool progress_by_heuristic = true;

@@ -1,6 +1,8 @@
 #include "tracked_planner/planning/candidate_ranker.h"
 
+#include <algorithm>
 #include <cmath>
+#include <numeric>
 
 #include <ompl/control/spaces/RealVectorControlSpace.h>
 
@@ -11,7 +13,7 @@ CandidateRanker::CandidateRanker(const ompl::control::SpaceInformation* si,
                                  const ompl::control::StatePropagator* physics,
                                  ReplayPropagator* replay,
                                  std::shared_ptr<const traversability::Heuristic> heuristic,
-                                 CandidateControls candidates, int k, unsigned failure_backoff,
+                                 CandidateControls candidates, const RankingSettings& settings,
                                  std::shared_ptr<WorkerPool> workers,
                                  std::shared_ptr<SearchStats> stats)
     : si_(si),
@@ -22,11 +24,14 @@ CandidateRanker::CandidateRanker(const ompl::control::SpaceInformation* si,
       workers_(std::move(workers)),
       stats_(std::move(stats)),
       candidates_(std::move(candidates)),
-      failure_backoff_(failure_backoff),
-      motions_(static_cast<std::size_t>(k)),
-      durations_(static_cast<std::size_t>(k)),
-      kept_steps_(static_cast<std::size_t>(k)),
-      scores_(static_cast<std::size_t>(k)) {
+      settings_(settings),
+      predictor_(settings.track_separation),
+      motions_(static_cast<std::size_t>(settings.k)),
+      durations_(static_cast<std::size_t>(settings.k)),
+      kept_steps_(static_cast<std::size_t>(settings.k)),
+      scores_(static_cast<std::size_t>(settings.k)),
+      predicted_(static_cast<std::size_t>(settings.k)),
+      order_(static_cast<std::size_t>(settings.k)) {
   for (auto& motion : motions_) {
     controls_.push_back(si_->allocControl());
     motion.resize(si_->getMaxControlDuration());
@@ -49,12 +54,55 @@ unsigned CandidateRanker::simulate(std::size_t i, const ompl::base::State* sourc
   for (unsigned valid = 0; valid < durations_[i]; ++valid) {
     physics_->propagate(from, controls_[i], dt, motion[valid]);
     if (!si_->isValid(motion[valid])) {
-      return valid >= failure_backoff_ + si_->getMinControlDuration() ? valid - failure_backoff_
-                                                                      : 0;
+      const unsigned backoff = settings_.failure_backoff;
+      return valid >= backoff + si_->getMinControlDuration() ? valid - backoff : 0;
     }
     from = motion[valid];
   }
   return durations_[i];
+}
+
+void CandidateRanker::evaluate(std::size_t begin, std::size_t end,
+                               const ompl::base::State* source) {
+  const unsigned min_steps = si_->getMinControlDuration();
+  workers_->parallelFor(end - begin, [&](std::size_t j) {
+    const std::size_t i = order_[begin + j];
+    kept_steps_[i] = simulate(i, source);
+    scores_[i] = kept_steps_[i] >= min_steps
+                     ? heuristic_->h(space_->contactPoint(motions_[i][kept_steps_[i] - 1]))
+                     : std::numeric_limits<double>::quiet_NaN();
+  });
+}
+
+void CandidateRanker::predict(const ompl::base::State* source) {
+  const Eigen::Isometry3d chassis = space_->chassisPose(source);
+  const Eigen::Vector3d contact = space_->contactPoint(source);
+  const double dt = si_->getPropagationStepSize();
+  for (std::size_t i = 0; i < controls_.size(); ++i) {
+    const double* u =
+        controls_[i]->as<ompl::control::RealVectorControlSpace::ControlType>()->values;
+    const double h =
+        heuristic_->h(predictor_.predict(chassis, contact, u[0], u[1], durations_[i] * dt));
+    predicted_[i] = std::isfinite(h) ? h : std::numeric_limits<double>::infinity();
+  }
+  std::iota(order_.begin(), order_.end(), std::size_t{0});
+  std::stable_sort(order_.begin(), order_.end(),
+                   [&](std::size_t a, std::size_t b) { return predicted_[a] < predicted_[b]; });
+}
+
+void CandidateRanker::learn(std::size_t begin, std::size_t end, const ompl::base::State* source) {
+  const Eigen::Isometry3d chassis = space_->chassisPose(source);
+  const Eigen::Vector3d contact = space_->contactPoint(source);
+  const double dt = si_->getPropagationStepSize();
+  for (std::size_t j = begin; j < end; ++j) {
+    const std::size_t i = order_[j];
+    if (kept_steps_[i] < si_->getMinControlDuration()) continue;
+    const ompl::base::State* last = motions_[i][kept_steps_[i] - 1];
+    const double* u =
+        controls_[i]->as<ompl::control::RealVectorControlSpace::ControlType>()->values;
+    predictor_.observe(chassis, contact, space_->chassisPose(last), space_->contactPoint(last),
+                       u[0], u[1], kept_steps_[i] * dt);
+  }
 }
 
 unsigned CandidateRanker::choose(const ompl::base::State* source, ompl::control::Control* control,
@@ -70,25 +118,43 @@ unsigned CandidateRanker::choose(const ompl::base::State* source, ompl::control:
     durations_[i] = static_cast<unsigned>(
         rng_.uniformInt(static_cast<int>(min_steps), static_cast<int>(max_steps)));
   }
-  workers_->parallelFor(k, [&](std::size_t i) {
-    kept_steps_[i] = simulate(i, source);
-    scores_[i] = kept_steps_[i] >= min_steps
-                     ? heuristic_->h(space_->contactPoint(motions_[i][kept_steps_[i] - 1]))
-                     : std::numeric_limits<double>::quiet_NaN();
-  });
   ++stats_->expansions;
 
-  // Lowest finite h wins; then any candidate that lasted long enough; ties keep the first.
+  // Lowest finite h wins; then any candidate that lasted long enough; ties keep the first
+  // simulated.
   std::size_t best = k;
-  for (std::size_t i = 0; i < k; ++i) {
-    if (kept_steps_[i] < min_steps) continue;
+  const auto consider = [&](std::size_t i) {
+    if (kept_steps_[i] < min_steps) return;
     if (best == k) {
       best = i;
-      continue;
+      return;
     }
     const double s = scores_[i];
     const double b = scores_[best];
     if (std::isfinite(s) && (!std::isfinite(b) || s < b)) best = i;
+  };
+  if (!settings_.lazy) {
+    std::iota(order_.begin(), order_.end(), std::size_t{0});
+    evaluate(0, k, source);
+    for (std::size_t i = 0; i < k; ++i)
+      consider(i);
+  } else {
+    predict(source);
+    const double h_source = heuristic_->h(space_->contactPoint(source));
+    const std::size_t batch = std::min(k, static_cast<std::size_t>(settings_.batch));
+    for (std::size_t next = 0; next < k;) {
+      const std::size_t end = std::min(k, next + batch);
+      evaluate(next, end, source);
+      learn(next, end, source);
+      for (std::size_t j = next; j < end; ++j)
+        consider(order_[j]);
+      next = end;
+      if (next == k || best == k || !std::isfinite(scores_[best])) continue;
+      // An unknown prediction bounds nothing: a finite h already beats an unknown one.
+      const double bound = predicted_[order_[next]];
+      const double progress = std::isfinite(h_source) ? std::max(0.0, h_source - bound) : 0.0;
+      if (!std::isfinite(bound) || scores_[best] <= bound + settings_.lazy_slack * progress) break;
+    }
   }
   if (best == k) return 0;
   const unsigned steps = kept_steps_[best];

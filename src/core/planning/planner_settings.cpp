@@ -49,6 +49,9 @@ void validate(const PlannerSettings& s) {
   if (s.controls_per_step < 1 || s.controls_per_step > 1024) {
     bad("controls_per_step must be in [1, 1024], got " + std::to_string(s.controls_per_step));
   }
+  if (!(s.lazy_slack >= 0.0 && s.lazy_slack <= 1.0)) bad("lazy_slack must be in [0, 1]");
+  if (s.candidate_batch < 1 || s.candidate_batch > 1024)
+    bad("candidate_batch must be in [1, 1024]");
   const CandidateSampling& c = s.candidates;
   const auto probability = [](double p) { return p >= 0.0 && p <= 1.0; };
   if (!probability(c.track_keep_probability)) bad("track_keep_probability must be in [0, 1]");
@@ -87,6 +90,15 @@ PlannerSettings loadPlannerSettings(const std::string& path) {
     YamlFields<S> f;
     f.add("planner", &S::planner);
     f.add("controls_per_step", &S::controls_per_step);
+    f.add("candidate_evaluation", [](const YAML::Node& v, S& s) {
+      const std::string mode = v.as<std::string>();
+      if (mode != "lazy" && mode != "all") {
+        bad("candidate_evaluation: unknown mode '" + mode + "' (lazy, all)");
+      }
+      s.lazy_candidates = mode == "lazy";
+    });
+    f.add("lazy_slack", &S::lazy_slack);
+    f.add("candidate_batch", &S::candidate_batch);
     f.add("use_heuristic", &S::use_heuristic);
     f.add("progress_by_heuristic", &S::progress_by_heuristic);
     f.add("model", [](const YAML::Node& v, S& s) {

@@ -91,7 +91,7 @@ struct Problem {
 // Control sampling: the heuristic's ranked candidates (k per expansion, on `workers` threads),
 // or OMPL's own samplers (k tries per directed sample).
 void setControlSamplers(Problem& p, const PlannerSettings& s, const ControlLayout& layout,
-                        std::size_t flipper_targets_offset,
+                        double track_separation, std::size_t flipper_targets_offset,
                         const std::shared_ptr<const traversability::Heuristic>& heuristic) {
   if (!s.use_heuristic) {
     p.si->setDirectedControlSamplerAllocator(
@@ -103,10 +103,16 @@ void setControlSamplers(Problem& p, const PlannerSettings& s, const ControlLayou
   auto workers = std::make_shared<WorkerPool>(s.workers);
   CandidateControls candidates(p.cspace->getBounds(), layout.flipperDimensions(), s.candidates,
                                flipper_targets_offset);
-  p.ranker = std::make_unique<CandidateRanker>(
-      p.si.get(), p.space.get(), p.propagator.get(), p.replay.get(), heuristic,
-      std::move(candidates), s.controls_per_step, static_cast<unsigned>(s.failure_backoff_steps),
-      workers, p.stats);
+  RankingSettings ranking;
+  ranking.k = s.controls_per_step;
+  ranking.failure_backoff = static_cast<unsigned>(s.failure_backoff_steps);
+  ranking.lazy = s.lazy_candidates;
+  ranking.lazy_slack = s.lazy_slack;
+  ranking.batch = s.candidate_batch;
+  ranking.track_separation = track_separation;
+  p.ranker = std::make_unique<CandidateRanker>(p.si.get(), p.space.get(), p.propagator.get(),
+                                               p.replay.get(), heuristic, std::move(candidates),
+                                               ranking, workers, p.stats);
   p.cspace->setControlSamplerAllocator([r = p.ranker.get()](const oc::ControlSpace* cs) {
     return std::make_shared<HeuristicControlSampler>(cs, r);
   });
@@ -143,7 +149,8 @@ Problem buildProblem(const std::shared_ptr<const octomap::OcTree>& map,
   p.si->setPropagationStepSize(s.propagation_step);
   p.si->setMinMaxControlDuration(static_cast<unsigned>(s.min_control_steps),
                                  static_cast<unsigned>(s.max_control_steps));
-  setControlSamplers(p, s, layout, start_sim.snapshotFlipperTargets(), heuristic);
+  setControlSamplers(p, s, layout, 2.0 * robot.vehicle.track_y, start_sim.snapshotFlipperTargets(),
+                     heuristic);
   p.si->setup();
 
   p.start = std::make_unique<ob::ScopedState<>>(p.space);

@@ -57,8 +57,11 @@ struct ForwardToTheBound {
     CandidateControls candidates(
         f.si->getControlSpace()->as<oc::RealVectorControlSpace>()->getBounds(), 0,
         planning::CandidateSampling(), f.sim->snapshotFlipperTargets());
+    RankingSettings settings;
+    settings.k = 1;
+    settings.failure_backoff = backoff;
     CandidateRanker ranker(f.si.get(), f.space.get(), f.propagator.get(), nullptr, heuristic,
-                           std::move(candidates), 1, backoff, std::make_shared<WorkerPool>(1),
+                           std::move(candidates), settings, std::make_shared<WorkerPool>(1),
                            std::make_shared<SearchStats>());
     oc::Control* u = f.si->allocControl();
     std::map<unsigned, int> counts;
@@ -98,6 +101,56 @@ TEST(CandidateRanker, ACandidateThatTurnsInvalidIsCutBackBeforeItsFailure) {
   const std::map<unsigned, int> dropped = w.keptSteps(failure - 1);
   EXPECT_GE(count(dropped, 0), 50);
   EXPECT_EQ(count(dropped, 1), 0);
+}
+
+// Eight candidates from rest on open ground, towards a goal 5 m ahead: the lazy ranking
+// simulates a fraction of them and keeps most of the progress of simulating all eight.
+TEST(CandidateRanker, LazyRankingSimulatesAFractionForMostOfTheProgress) {
+  test::PropagationFixture f{
+      physics::ModelType::kSurface,
+      Eigen::AlignedBox3d(Eigen::Vector3d(-4, -4, -1), Eigen::Vector3d(4, 4, 2))};
+  f.si->setMinMaxControlDuration(5, 20);
+  const ob::ScopedState<> start = f.start();
+  const auto heuristic = std::make_shared<const traversability::Heuristic>(
+      traversability::TraversabilityGraph::build(*f.map, test::shippedTraversability()),
+      Eigen::Vector3d(3.5, 0.0, 0.0), 0.5);
+  struct Outcome {
+    std::size_t propagations;
+    double mean_h;
+  };
+  const auto run = [&](bool lazy) {
+    CandidateControls candidates(
+        f.si->getControlSpace()->as<oc::RealVectorControlSpace>()->getBounds(), 0,
+        planning::CandidateSampling(), f.sim->snapshotFlipperTargets());
+    RankingSettings settings;
+    settings.k = 8;
+    settings.lazy = lazy;
+    settings.track_separation = 2.0 * f.robot.vehicle.track_y;
+    CandidateRanker ranker(f.si.get(), f.space.get(), f.propagator.get(), nullptr, heuristic,
+                           std::move(candidates), settings, std::make_shared<WorkerPool>(1),
+                           std::make_shared<SearchStats>());
+    oc::Control* u = f.si->allocControl();
+    ob::ScopedState<> end(f.space);
+    const std::size_t before = f.propagator->propagations();
+    double h_sum = 0.0;
+    constexpr int kChoices = 40;
+    for (int i = 0; i < kChoices; ++i) {
+      EXPECT_GT(ranker.choose(start.get(), u, end.get()), 0u);
+      h_sum += heuristic->h(f.space->contactPoint(end.get()));
+    }
+    f.si->freeControl(u);
+    return Outcome{f.propagator->propagations() - before, h_sum / kChoices};
+  };
+  const Outcome all = run(false);
+  const Outcome lazy = run(true);
+  const double h_start = heuristic->h(f.space->contactPoint(start.get()));
+  EXPECT_LT(all.mean_h, h_start - 0.3);
+  EXPECT_LT(lazy.propagations, all.propagations / 3)
+      << lazy.propagations << " of " << all.propagations;
+  // Most of the progress that simulating every candidate makes: from rest each motion falls
+  // behind its prediction while the tracks spin up, so the lazy choice is not always the best.
+  EXPECT_GT(h_start - lazy.mean_h, 0.6 * (h_start - all.mean_h))
+      << "all " << all.mean_h << ", lazy " << lazy.mean_h << ", start " << h_start;
 }
 
 }  // namespace

@@ -170,8 +170,8 @@ PlanResult planScenario(const LoadedScenario& sc, const physics::RobotConfig& ro
 }
 
 // Issue 17's acceptance: the flippered robot plans up and down the standard stairs, onto the
-// 0.25 m step and across the 0.3 m gap, exactly and validated, within the time limit (the
-// bench solves every one of 20 seeds in a median 1.3-3.2 s; these are seed 1).
+// 0.25 m step and across the 0.3 m gap, exactly and validated, within the time limit (seed 1;
+// make bench-planner runs 20 seeds of each).
 TEST(FlipperPlanning, StandardStairsUpAndDownAStepAndAGapAreSolvedAndValidated) {
   for (const char* name : {"stairs-up", "stairs-down", "step-25cm", "gap-30cm"}) {
     const LoadedScenario sc = loadScenario(name);

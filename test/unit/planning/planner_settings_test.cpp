@@ -35,6 +35,9 @@ TEST(PlannerSettings, ImpossibleValuesAreRejected) {
   expectBad([](PlannerSettings& s) { s.min_control_steps = 10, s.max_control_steps = 5; });
   expectBad([](PlannerSettings& s) { s.failure_backoff_steps = -1; });
   expectBad([](PlannerSettings& s) { s.workers = 0; });
+  expectBad([](PlannerSettings& s) { s.lazy_slack = 1.5; });
+  expectBad([](PlannerSettings& s) { s.lazy_slack = std::nan(""); });
+  expectBad([](PlannerSettings& s) { s.candidate_batch = 0; });
   expectBad([](PlannerSettings& s) { s.candidates.track_keep_probability = 1.5; });
   expectBad([](PlannerSettings& s) { s.candidates.track_noise = -0.1; });
   expectBad([](PlannerSettings& s) { s.candidates.postures.clear(); });
@@ -56,6 +59,11 @@ TEST(PlannerSettings, UnknownYamlKeysAreRejected) {
   EXPECT_EQ(s.planner, "rrt");
   EXPECT_EQ(s.controls_per_step, 4);
   EXPECT_EQ(s.failure_backoff_steps, 3);
+  EXPECT_TRUE(s.lazy_candidates);
+  std::ofstream(path) << "planner:\n  candidate_evaluation: all\n";
+  EXPECT_FALSE(loadPlannerSettings(path).lazy_candidates);
+  std::ofstream(path) << "planner:\n  candidate_evaluation: some\n";
+  EXPECT_THROW(loadPlannerSettings(path), Error);
 }
 
 ompl::control::SpaceInformationPtr tinySpace() {

@@ -225,7 +225,9 @@ StopLatency measureStop(bool cancel, double stop_after) {
   const LoadedScenario sc = loadScenario("step");
   TrackedPlanner planner(sc.map, test::shippedRobot(), test::shippedTraversability());
   PlanRequest r = stepRequest(sc);
+  // 256 candidates of up to 6 s, each simulated: expansions long enough to stop in the middle.
   r.settings.controls_per_step = 256;
+  r.settings.lazy_candidates = false;
   r.settings.max_control_steps = 60;
   r.settings.time_limit = cancel ? 600.0 : stop_after;
   std::atomic<bool> cancel_flag{false};
