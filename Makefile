@@ -44,7 +44,7 @@ help:
 	@echo "  format-check     fail if a C++ source is not clang-formatted"
 	@echo "  rviz-snapshot    the demo in rviz under Xvfb -> demo_out/rviz.png"
 	@echo "  bench            quick planner matrix (~10 min) -> bench/results/, bench/RESULTS.md"
-	@echo "  bench-planner    heuristic against OMPL's sampler, flipper scenarios, 20 seeds (~1 h)"
+	@echo "  bench-planner    heuristic against OMPL's sampler, flipper and real-scan scenarios (~1.5 h)"
 	@echo "  bench-threads    thread scaling, k = 4, 8, 16 on 1 and 2 workers (~2 min)"
 	@echo "  bench-full       the whole matrix (hours)"
 	@echo "  bench-heuristic  terrain heuristic micro-benchmarks, one core"
@@ -112,15 +112,18 @@ rviz-snapshot: build deps-viewer
 	@mkdir -p $(ROOT)/demo_out
 	@$(SETUP) && bash $(ROOT)/scripts/rviz_snapshot.sh $(ROOT)/demo_out/rviz.png
 
-# Planner benchmark (issue 17's acceptance): heuristic k = 8 (on 1 and on 2 workers) against
-# OMPL's sampler, side by side, 20 seeds of 60 s on the flippered robot's scenarios (stairs up
-# and down, a 0.25 m step, a 0.3 m gap, rescue): about an hour, most of it OMPL's sampler
-# timing out on the stairs. Benchmarks run from the repository root with repo-relative paths,
+# Planner benchmark (issues 15 and 17's acceptance): the heuristic (k = 16, lazily ranked; on 1
+# and on 2 workers) against OMPL's sampler, side by side, 20 seeds of 60 s on the flippered
+# robot's scenarios (stairs up and down, a 0.25 m step, a 0.3 m gap, rescue) and the four
+# pairs on the real scan (skipped with a note when ../shared/data has no scan): about 1.5 h,
+# most of it OMPL's sampler timing out on the stairs. Benchmarks run from the repository root with repo-relative paths,
 # so the commands recorded in bench/RESULTS.md reproduce anywhere.
 BENCH_OUT := bench/results
 BENCH_REPORT := /usr/bin/python3 scripts/bench_report.py
-BENCH_PLANNER_SCENARIOS ?= stairs-up,stairs-down,step-25cm,gap-30cm,rescue
-BENCH_PLANNER_ARGS ?= --planners kpiece --k none,8 --workers 1,2 --models surface \
+BENCH_FLIPPER_SCENARIOS := stairs-up,stairs-down,step-25cm,gap-30cm,rescue
+BENCH_REAL_SCAN_SCENARIOS := real-scan,real-scan-far,real-scan-back,real-scan-east
+BENCH_PLANNER_SCENARIOS ?= $(BENCH_FLIPPER_SCENARIOS),$(BENCH_REAL_SCAN_SCENARIOS)
+BENCH_PLANNER_ARGS ?= --planners kpiece --k none,16 --workers 1,2 --models surface \
                       --time-limit 60 --no-chain-check
 bench-planner: build
 	cd $(ROOT) && mkdir -p $(BENCH_OUT) && \
@@ -135,7 +138,7 @@ bench-planner: build
 # `make bench`: a quick matrix (under 10 minutes of runs); `make bench-full`: the whole matrix
 # (hours; seeds, scenarios and the rest can be narrowed through the *_ARGS variables). The
 # thread-scaling pass is separate so it can be run when the machine is otherwise quiet.
-BENCH_QUICK_ARGS ?= --scenarios flat-far,step,stairs --planners kpiece --k none,8 \
+BENCH_QUICK_ARGS ?= --scenarios flat-far,step,stairs --planners kpiece --k none,16 \
                     --models surface --workers 1,2 --seeds 2 --time-limit 15 --map-repeats 1
 BENCH_FULL_ARGS ?= --scenarios all --planners kpiece,rrt,sst --k none,1,2,4,8,16 \
                    --models surface,chain --seeds 10 --time-limit 60 --map-repeats 3

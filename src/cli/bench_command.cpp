@@ -21,6 +21,7 @@
 #include "tracked_planner/common/status.h"
 #include "tracked_planner/physics/robot_config.h"
 #include "tracked_planner/planning/plan_validation.h"
+#include "tracked_planner/planning/real_scan_scenarios.h"
 #include "tracked_planner/planning/scenarios.h"
 #include "tracked_planner/planning/tracked_planner.h"
 #include "tracked_planner/traversability/heuristic.h"
@@ -34,7 +35,7 @@ using Clock = std::chrono::steady_clock;
 struct BenchArgs {
   std::string scenarios = "all";
   std::string planners = "kpiece";
-  std::string ks = "none,8";  // "none" = OMPL's own sampler (no heuristic)
+  std::string ks = "none,16";  // "none" = OMPL's own sampler (no heuristic)
   std::string models = "surface";
   std::string workers = "1";
   int seeds = 3;
@@ -328,10 +329,10 @@ void runBench(const BenchArgs& a, const std::string& command) {
                            std::move(graph_settings)};
   std::vector<std::string> names =
       a.scenarios == "all" ? allBenchScenarios(a.real_scan) : split(a.scenarios);
-  std::vector<std::string> known = planning::scenarioNames();
-  known.emplace_back(kRealScanScenario);
+  const std::vector<std::string> known = planning::scenarioNames();
   for (const auto& n : names) {
-    if (std::find(known.begin(), known.end(), n) == known.end()) {
+    if (std::find(known.begin(), known.end(), n) == known.end() &&
+        !planning::isRealScanScenario(n)) {
       planning::loadScenario(n);  // throws the typed error listing the known names
     }
   }
@@ -356,7 +357,7 @@ void runBench(const BenchArgs& a, const std::string& command) {
       {"runs", nlohmann::json::array()}};
   const auto t_all = Clock::now();
   for (const auto& name : names) {
-    if (name == kRealScanScenario && !std::ifstream(a.real_scan).good()) {
+    if (planning::isRealScanScenario(name) && !std::ifstream(a.real_scan).good()) {
       std::fprintf(stderr, "skipping %s: no scan at %s\n", name.c_str(), a.real_scan.c_str());
       report["skipped"].push_back({{"scenario", name}, {"reason", "no scan at " + a.real_scan}});
       continue;
@@ -427,9 +428,9 @@ void registerBenchCommand(CLI::App& app) {
       "Side-by-side planning benchmark over the scenario suite (one child process per "
       "run); writes raw results as JSON for scripts/bench_report.py");
   cmd->add_option("--scenarios", a->scenarios,
-                  "comma-separated scenario names (flat-far, step, stairs, ramp-to-platform, "
-                  "rubble, two-level, real-scan) or 'all' (the suite, plus real-scan when the "
-                  "scan exists)")
+                  "comma-separated scenario names (flat-far, step, stairs, ..., NAME-scanned, "
+                  "real-scan, real-scan-far, real-scan-back, real-scan-east) or 'all' (the "
+                  "suite, plus the real-scan pairs when the scan exists)")
       ->capture_default_str();
   cmd->add_option("--planners", a->planners, "kpiece,rrt,sst,est,pdst")->capture_default_str();
   cmd->add_option("--k", a->ks, "controls per step, each in [1, 1024]; 'none' = no heuristic")

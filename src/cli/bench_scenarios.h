@@ -7,21 +7,17 @@
 
 namespace tracked_planner::cli {
 
-/// @brief Name of the benchmark scenario on the real scan (not part of the builtin suite).
-inline constexpr const char* kRealScanScenario = "real-scan";
-
 /// @brief The real scan's default location: ../shared/data next to the repository.
 std::string defaultRealScanPath();
 
-/// @brief Loads a benchmark scenario: one of planning::scenarioNames(), or kRealScanScenario
-/// from the point cloud at `real_scan_path` (0.1 m voxels; start and goal fixed in
-/// bench_scenarios.cpp and stated in bench/RESULTS.md). Throws Error(kInvalidInput) for an
-/// unknown name or a missing scan.
+/// @brief Loads a benchmark scenario: one of planning::scenarioNames(), or one of
+/// planning::realScanScenarioNames() from the point cloud at `real_scan_path`. Throws
+/// Error(kInvalidInput) for an unknown name or a missing scan.
 planning::LoadedScenario loadBenchScenario(const std::string& name,
                                            const std::string& real_scan_path);
 
-/// @brief The names `--scenarios all` stands for: the builtin suite, plus the real scan when
-/// the file exists.
+/// @brief The names `--scenarios all` stands for: the builtin suite, plus the real-scan pairs
+/// when the file exists.
 std::vector<std::string> allBenchScenarios(const std::string& real_scan_path);
 
 }  // namespace tracked_planner::cli
