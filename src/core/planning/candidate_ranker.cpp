@@ -133,28 +133,27 @@ unsigned CandidateRanker::choose(const ompl::base::State* source, ompl::control:
     const double b = scores_[best];
     if (std::isfinite(s) && (!std::isfinite(b) || s < b)) best = i;
   };
-  if (!settings_.lazy) {
-    std::iota(order_.begin(), order_.end(), std::size_t{0});
-    evaluate(0, k, source);
-    for (std::size_t i = 0; i < k; ++i)
-      consider(i);
-  } else {
+  // Lazily in rounds of `batch` in the order of predicted h, else all k in one round.
+  const bool lazy = settings_.lazy;
+  if (lazy) {
     predict(source);
-    const double h_source = heuristic_->h(space_->contactPoint(source));
-    const std::size_t batch = std::min(k, static_cast<std::size_t>(settings_.batch));
-    for (std::size_t next = 0; next < k;) {
-      const std::size_t end = std::min(k, next + batch);
-      evaluate(next, end, source);
-      learn(next, end, source);
-      for (std::size_t j = next; j < end; ++j)
-        consider(order_[j]);
-      next = end;
-      if (next == k || best == k || !std::isfinite(scores_[best])) continue;
-      // An unknown prediction bounds nothing: a finite h already beats an unknown one.
-      const double bound = predicted_[order_[next]];
-      const double progress = std::isfinite(h_source) ? std::max(0.0, h_source - bound) : 0.0;
-      if (!std::isfinite(bound) || scores_[best] <= bound + settings_.lazy_slack * progress) break;
-    }
+  } else {
+    std::iota(order_.begin(), order_.end(), std::size_t{0});
+  }
+  const double h_source = lazy ? heuristic_->h(space_->contactPoint(source)) : 0.0;
+  const std::size_t batch = lazy ? std::min(k, static_cast<std::size_t>(settings_.batch)) : k;
+  for (std::size_t next = 0; next < k;) {
+    const std::size_t end = std::min(k, next + batch);
+    evaluate(next, end, source);
+    if (lazy) learn(next, end, source);
+    for (std::size_t j = next; j < end; ++j)
+      consider(order_[j]);
+    next = end;
+    if (next == k || best == k || !std::isfinite(scores_[best])) continue;
+    // An unknown prediction bounds nothing: a finite h already beats an unknown one.
+    const double bound = predicted_[order_[next]];
+    const double progress = std::isfinite(h_source) ? std::max(0.0, h_source - bound) : 0.0;
+    if (!std::isfinite(bound) || scores_[best] <= bound + settings_.lazy_slack * progress) break;
   }
   if (best == k) return 0;
   const unsigned steps = kept_steps_[best];
