@@ -36,6 +36,12 @@ class ColumnRuns {
   /// Error(kInvalidInput) when the occupied (x, y) extent needs more than 2^26 columns.
   explicit ColumnRuns(const octomap::OcTree& tree);
 
+  /// @brief Runs given per column on the grid of keys x0 .. x0 + nx - 1, y0 .. y0 + ny - 1:
+  /// column (x, y)'s runs are runs[begin[i]] .. runs[begin[i + 1] - 1] with
+  /// i = (x - x0) * ny + (y - y0), sorted and disjoint.
+  ColumnRuns(int x0, int y0, int nx, int ny, std::vector<std::uint32_t> begin,
+             std::vector<Run> runs);
+
   /// @brief True if the cell with keys (x, y, z) is occupied.
   bool occupied(int x, int y, int z) const;
 

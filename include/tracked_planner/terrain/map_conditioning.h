@@ -16,6 +16,16 @@ struct ConditioningSettings {
   /// Move a top by one cell to the median of the tops within one cell of it in its 3 x 3
   /// columns (at least five of them): noise straddling a voxel boundary, not edges.
   bool smooth_tops = true;
+  /// Median passes over the tops (smooth_tops): the first on the map as it came, the others
+  /// after hole filling. Sigma 20 mm with the plane 2 cm inside a 5 cm voxel leaves clusters
+  /// one cell up after one pass (the surface robot turned 0.16 rad for 2.02), none after three.
+  int median_passes = 3;
+  /// Fill holes in continuous ground up to this wide (m; whole voxels, so 0.15 is 3 cells at
+  /// 0.05 m and 1 at 0.1 m, none from 0.2 m): a column with nothing at the level of the
+  /// nearest tops on either side along x, y or a diagonal, those tops within one cell of each
+  /// other, gets a top at their interpolated height (lidar shadows, dropout, points sparser
+  /// than the voxels). Well below the 0.3 m gaps the robots must see as gaps; 0 off.
+  double max_hole = 0.15;
 };
 
 /// @brief What conditionMap() changed.
@@ -24,13 +34,17 @@ struct ConditioningReport {
   std::size_t cells_after = 0;   ///< occupied cells after conditioning
   std::size_t dropped = 0;       ///< isolated top cells removed
   std::size_t moved = 0;         ///< tops moved by one cell to their neighbourhood's median
+  std::size_t filled = 0;        ///< hole columns given a top
 };
 
 /// @brief Makes a scanned map behave as terrain: drops isolated returns, moves noisy tops,
-/// then fills every column below each surface top down to `solid_depth` (joining the run
-/// below when it is nearer). Every decision is taken on the map as it came.
-/// A builtin world is left unchanged by the fill (its columns are at least 0.2 m solid).
-/// Throws Error(kInvalidInput) for a negative or non-finite depth.
+/// fills every column below each surface top down to `solid_depth` (joining the run below
+/// when it is nearer), fills holes (`max_hole`) as solid, then moves tops to their median
+/// again (`median_passes`). Each stage decides on the previous one's whole result, so nothing
+/// depends on the order of the columns.
+/// A builtin world is left unchanged (its columns are at least 0.2 m solid, without holes).
+/// Throws Error(kInvalidInput) for a negative or non-finite depth or hole size, or
+/// median_passes outside 1 .. 10.
 ConditioningReport conditionMap(octomap::OcTree& tree, const ConditioningSettings& settings);
 
 }  // namespace tracked_planner::terrain

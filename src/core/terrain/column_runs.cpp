@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <limits>
 #include <sstream>
+#include <utility>
 
 #include "tracked_planner/common/status.h"
 
@@ -100,6 +101,13 @@ ColumnRuns::ColumnRuns(const octomap::OcTree& tree) {
       cells_ += static_cast<std::size_t>(runs_[i].second - runs_[i].first + 1);
     begin_[c + 1] = static_cast<std::uint32_t>(runs_.size());
   }
+}
+
+ColumnRuns::ColumnRuns(int x0, int y0, int nx, int ny, std::vector<std::uint32_t> begin,
+                       std::vector<Run> runs)
+    : x0_(x0), y0_(y0), nx_(nx), ny_(ny), begin_(std::move(begin)), runs_(std::move(runs)) {
+  for (const Run& r : runs_)
+    cells_ += static_cast<std::size_t>(r.second - r.first + 1);
 }
 
 bool ColumnRuns::occupied(int x, int y, int z) const {

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <vector>
 
@@ -11,6 +12,15 @@
 
 namespace tracked_planner::terrain {
 namespace {
+
+using Run = ColumnRuns::Run;
+
+// Hole filling passes at most (each costs one pass over the columns).
+constexpr int kMaxHolePasses = 8;
+// Where below a hole's supports and the hole itself a drop is looked for (m): past range
+// noise and stray voxels under a floor, within a trench's depth.
+constexpr double kRimFrom = 0.2;
+constexpr double kRimDepth = 1.0;
 
 // A top cell with at most one of its eight horizontal neighbours occupied and the nine cells
 // above it empty: a return in the air (dust, vegetation, the robot's own returns) or a single
@@ -50,85 +60,277 @@ int medianTop(const ColumnRuns& columns, int x, int y, int z) {
   return tops[n / 2];
 }
 
+// Collects new columns on the grid of `like`, column by column in index order, each one's
+// cells ascending.
+class RunsBuilder {
+ public:
+  explicit RunsBuilder(const ColumnRuns& like) : like_(like) {
+    begin_.reserve(static_cast<std::size_t>(like.sizeX()) * like.sizeY() + 1);
+    begin_.push_back(0);
+  }
+  // Cells lo .. hi (none when hi < lo), above this column's cells so far.
+  void addRange(int lo, int hi) {
+    if (hi < lo) return;
+    if (runs_.size() > begin_.back() && runs_.back().second + 1 == lo) {
+      runs_.back().second = hi;
+    } else {
+      runs_.emplace_back(lo, hi);
+    }
+  }
+  void endColumn() { begin_.push_back(static_cast<std::uint32_t>(runs_.size())); }
+  ColumnRuns finish() {
+    return ColumnRuns(like_.x0(), like_.y0(), like_.sizeX(), like_.sizeY(), std::move(begin_),
+                      std::move(runs_));
+  }
+
+ private:
+  const ColumnRuns& like_;
+  std::vector<std::uint32_t> begin_;
+  std::vector<Run> runs_;
+};
+
+// Cells from `top` down to depth_cells below it, not into the run below (whose top is
+// below_top), added to `out`.
+void addSolid(int top, int bottom, int below_top, int depth_cells, RunsBuilder* out) {
+  out->addRange(std::max({std::min(bottom, top - depth_cells + 1), below_top + 1}), top);
+}
+
+// Drops isolated tops and moves noisy ones (both decided on `in` as it is, so the result does
+// not depend on the order of the columns), and makes every top solid depth_cells down.
+ColumnRuns cleanTops(const ColumnRuns& in, bool drop_isolated, bool smooth_tops, int depth_cells,
+                     ConditioningReport* report) {
+  RunsBuilder out(in);
+  for (int x = in.x0(); x < in.x0() + in.sizeX(); ++x) {
+    for (int y = in.y0(); y < in.y0() + in.sizeY(); ++y) {
+      const ColumnRuns::Span runs = in.runs(x, y);
+      int below_top = std::numeric_limits<int>::min();  // top of the (new) run below
+      for (std::size_t r = 0; r < runs.size(); ++r) {
+        const auto [bottom, old_top] = runs[r];
+        int top = old_top;
+        if (drop_isolated && isolatedTop(in, x, y, top)) {
+          ++report->dropped;
+          if (top == bottom) continue;  // the run was that one cell
+          --top;
+        } else if (smooth_tops) {
+          const int median = medianTop(in, x, y, top);
+          // Raising must leave a free cell under the run above.
+          if (median < top ||
+              (median > top && (r + 1 == runs.size() || runs[r + 1].first > top + 2))) {
+            ++report->moved;
+            top = median;
+          }
+        }
+        addSolid(top, bottom, below_top, depth_cells, &out);
+        below_top = top;
+      }
+      out.endColumn();
+    }
+  }
+  return out.finish();
+}
+
+// True when column (x, y) of `in` has a cell in lo .. hi.
+bool anyCellIn(const ColumnRuns& in, int x, int y, int lo, int hi) {
+  for (const Run& r : in.runs(x, y)) {
+    if (r.first > hi) return false;
+    if (r.second >= lo) return true;
+  }
+  return false;
+}
+
+// What a hole is: at most `max_cells` columns across; ground around it, not the rim of a drop.
+struct HoleRule {
+  int max_cells = 0;
+  int rim_from = 0;  // cells below a top from which the map as it came must be empty ...
+  int rim_to = 0;    // ... down to this many cells below it
+};
+
+// True when the map as it came has a cell in column (x, y) from rule.rim_from to rule.rim_to
+// cells below z: the face of a drop (a trench's or step's wall, sampled) or its bottom. Ground
+// is thin there; conditioning makes it solid only solid_depth down.
+bool dropBelow(const ColumnRuns& raw, int x, int y, int z, const HoleRule& rule) {
+  return anyCellIn(raw, x, y, z - rule.rim_to, z - rule.rim_from);
+}
+
+// The height a hole at column (x, y) is filled at, or INT_MIN. A line through it (x, y or a
+// diagonal) bridges it when the nearest tops on either side, at most `max_cells` columns of
+// hole apart, lie within one cell of each other, neither is the rim of a drop, and the column
+// has no cell within one cell of their interpolated height nor a drop below it. It takes two
+// lines: a crack or a patch of dropout is crossed by several, a noisy sample of a trench's
+// wall near its rim makes a bridge along one line only. The shortest bridge gives the height.
+// A trench's rims are walls, so no trench is bridged, however it falls on the voxels (at
+// 0.1 m a 0.3 m trench can leave a single empty column).
+int holeFill(const ColumnRuns& in, const ColumnRuns& raw, int x, int y, const HoleRule& rule) {
+  const int max_cells = rule.max_cells;
+  static constexpr int kLines[4][2] = {{1, 0}, {0, 1}, {1, 1}, {1, -1}};
+  int best = std::numeric_limits<int>::min(), best_span = max_cells + 1, lines = 0;
+  for (const auto& d : kLines) {
+    int line_span = max_cells + 1, line_height = 0;
+    for (int a = 1; a <= max_cells && a < line_span; ++a) {
+      for (const Run& p : in.runs(x + a * d[0], y + a * d[1])) {
+        const int tp = p.second;
+        if (anyCellIn(in, x, y, tp - 1, tp + 1)) continue;  // no hole at this level
+        if (dropBelow(raw, x + a * d[0], y + a * d[1], tp, rule)) continue;
+        for (int b = 1; a + b - 1 <= max_cells && a + b - 1 < line_span; ++b) {
+          bool found = false;
+          for (const Run& q : in.runs(x - b * d[0], y - b * d[1])) {
+            const int tq = q.second;
+            if (std::abs(tq - tp) > 1) continue;
+            if (dropBelow(raw, x - b * d[0], y - b * d[1], tq, rule)) continue;
+            const int h =
+                static_cast<int>(std::lround(tp + static_cast<double>(tq - tp) * a / (a + b)));
+            if (anyCellIn(in, x, y, h - 1, h + 1) || dropBelow(raw, x, y, h, rule)) continue;
+            line_height = h;
+            line_span = a + b - 1;
+            found = true;
+            break;
+          }
+          if (found) break;
+        }
+      }
+    }
+    if (line_span > max_cells) continue;
+    ++lines;
+    if (line_span < best_span) best = line_height, best_span = line_span;
+  }
+  return lines >= 2 ? best : std::numeric_limits<int>::min();
+}
+
+// Fills every hole of `in` (holeFill(), decided on `in` as it is) solid depth_cells down,
+// looking only at the columns flagged in `active` (grid order; empty: all of them). Flags in
+// `next` the columns a fill here can make bridgeable (within max_cells of one).
+ColumnRuns fillHoles(const ColumnRuns& in, const ColumnRuns& raw, const HoleRule& rule,
+                     int depth_cells, const std::vector<char>& active, std::vector<char>* next,
+                     ConditioningReport* report) {
+  RunsBuilder out(in);
+  const int nx = in.sizeX(), ny = in.sizeY(), k = rule.max_cells;
+  next->assign(static_cast<std::size_t>(nx) * ny, 0);
+  std::size_t i = 0;
+  for (int x = in.x0(); x < in.x0() + nx; ++x) {
+    for (int y = in.y0(); y < in.y0() + ny; ++y, ++i) {
+      const int h = active.empty() || active[i] ? holeFill(in, raw, x, y, rule)
+                                                : std::numeric_limits<int>::min();
+      if (h != std::numeric_limits<int>::min()) {
+        const int cx = x - in.x0(), cy = y - in.y0();
+        for (int u = std::max(0, cx - k); u <= std::min(nx - 1, cx + k); ++u) {
+          for (int v = std::max(0, cy - k); v <= std::min(ny - 1, cy + k); ++v)
+            (*next)[static_cast<std::size_t>(u) * ny + v] = 1;
+        }
+      }
+      const ColumnRuns::Span runs = in.runs(x, y);
+      int below_top = std::numeric_limits<int>::min();
+      bool done = h == std::numeric_limits<int>::min();  // no fill, or the fill added
+      for (const Run& r : runs) {
+        if (!done && r.first > h) {  // the fill goes below this run
+          addSolid(h, h, below_top, depth_cells, &out);
+          below_top = h;
+          done = true;
+          ++report->filled;
+        }
+        out.addRange(std::max(r.first, below_top + 1), r.second);
+        below_top = std::max(below_top, r.second);
+      }
+      if (!done) {
+        addSolid(h, h, below_top, depth_cells, &out);
+        ++report->filled;
+      }
+      out.endColumn();
+    }
+  }
+  return out.finish();
+}
+
+// Appends to add/remove the cells of column (x, y) that `after` has and `before` has not, and
+// the other way round; both sorted.
+void diffColumn(const ColumnRuns& before, const ColumnRuns& after, int x, int y,
+                std::vector<octomap::OcTreeKey>* add, std::vector<octomap::OcTreeKey>* remove) {
+  auto key = [x, y](int z) {
+    return octomap::OcTreeKey(static_cast<octomap::key_type>(x), static_cast<octomap::key_type>(y),
+                              static_cast<octomap::key_type>(z));
+  };
+  const ColumnRuns::Span a = before.runs(x, y), b = after.runs(x, y);
+  std::size_t i = 0, j = 0;
+  int za = a.empty() ? 0 : a[0].first, zb = b.empty() ? 0 : b[0].first;
+  // Walks both cell sequences in step.
+  while (i < a.size() || j < b.size()) {
+    if (j == b.size() || (i < a.size() && za < zb)) {
+      remove->push_back(key(za));
+      if (za++ == a[i].second && ++i < a.size()) za = a[i].first;
+    } else if (i == a.size() || zb < za) {
+      add->push_back(key(zb));
+      if (zb++ == b[j].second && ++j < b.size()) zb = b[j].first;
+    } else {
+      if (za++ == a[i].second && ++i < a.size()) za = a[i].first;
+      if (zb++ == b[j].second && ++j < b.size()) zb = b[j].first;
+    }
+  }
+}
+
 }  // namespace
 
 ConditioningReport conditionMap(octomap::OcTree& tree, const ConditioningSettings& settings) {
   if (!std::isfinite(settings.solid_depth) || settings.solid_depth < 0.0) {
     throw Error(Status::kInvalidInput, "solid_depth must be finite and >= 0");
   }
+  if (!std::isfinite(settings.max_hole) || settings.max_hole < 0.0) {
+    throw Error(Status::kInvalidInput, "max_hole must be finite and >= 0");
+  }
+  if (settings.median_passes < 1 || settings.median_passes > 10) {
+    throw Error(Status::kInvalidInput, "median_passes must be 1 to 10");
+  }
   ConditioningReport report;
   const ColumnRuns columns(tree);
-  const int depth_cells =
-      static_cast<int>(std::ceil(settings.solid_depth / tree.getResolution() - 1e-9));
-  auto key = [](int x, int y, int z) {
-    return octomap::OcTreeKey(static_cast<octomap::key_type>(x), static_cast<octomap::key_type>(y),
-                              static_cast<octomap::key_type>(z));
-  };
-  // Decisions are taken on the map as it came, so the result does not depend on the order in
-  // which columns are visited. Each column's new cells are compared with its old ones; a map
-  // as the loaders make it (every leaf occupied at the clamping maximum) gets only the
+  const double res = tree.getResolution();
+  const int depth_cells = static_cast<int>(std::ceil(settings.solid_depth / res - 1e-9));
+  ColumnRuns result =
+      cleanTops(columns, settings.drop_isolated, settings.smooth_tops, depth_cells, &report);
+  // Each pass fills what the last one made bridgeable, so a patch is filled from its rim in;
+  // a trench wider than the max hole gives no bridge in any pass.
+  HoleRule rule;
+  rule.max_cells = static_cast<int>(std::floor(settings.max_hole / res + 1e-9));
+  rule.rim_from = static_cast<int>(std::ceil(kRimFrom / res - 1e-9)) + 1;
+  rule.rim_to = static_cast<int>(std::ceil(kRimDepth / res - 1e-9));
+  std::vector<char> active, next;  // empty: every column
+  for (int pass = 0; rule.max_cells > 0 && pass < kMaxHolePasses; ++pass) {
+    const std::size_t filled = report.filled;
+    result = fillHoles(result, columns, rule, depth_cells, active, &next, &report);
+    if (report.filled == filled) break;
+    active.swap(next);
+  }
+  // Again on the filled map, whose holes no longer starve the median of neighbours: a top
+  // left one cell off its floor by a cluster of such tops is outvoted once the cluster's
+  // edge has moved.
+  for (int pass = 1; settings.smooth_tops && pass < settings.median_passes; ++pass)
+    result = cleanTops(result, /*drop_isolated=*/false, true, depth_cells, &report);
+  report.cells_before = columns.numCells();
+  report.cells_after = result.numCells();
+
+  // A map as the loaders make it (every leaf occupied at the clamping maximum) gets only the
   // difference, any other is rebuilt from the new cells (its values become the maximum).
-  const bool rebuild = !columns.onlyFullyOccupied();
-  std::vector<octomap::OcTreeKey> add, remove, cells;
-  std::vector<int> new_z;  // this column's new cells, ascending
+  std::vector<octomap::OcTreeKey> add, remove;
   for (int x = columns.x0(); x < columns.x0() + columns.sizeX(); ++x) {
-    for (int y = columns.y0(); y < columns.y0() + columns.sizeY(); ++y) {
-      const ColumnRuns::Span runs = columns.runs(x, y);
-      if (runs.empty()) continue;
-      new_z.clear();
-      int below_top = std::numeric_limits<int>::min();  // top of the (new) run below
-      for (std::size_t r = 0; r < runs.size(); ++r) {
-        const auto [bottom, old_top] = runs[r];
-        int top = old_top;
-        if (settings.drop_isolated && isolatedTop(columns, x, y, top)) {
-          ++report.dropped;
-          if (top == bottom) continue;  // the run was that one cell
-          --top;
-        } else if (settings.smooth_tops) {
-          const int median = medianTop(columns, x, y, top);
-          // Raising must leave a free cell under the run above.
-          if (median < top ||
-              (median > top && (r + 1 == runs.size() || runs[r + 1].first > top + 2))) {
-            ++report.moved;
-            top = median;
-          }
-        }
-        // Down to depth_cells below the top, not into the run below.
-        const int low = std::max({std::min(bottom, top - depth_cells + 1), below_top + 1});
-        for (int z = low; z <= top; ++z)
-          new_z.push_back(z);
-        below_top = top;
-      }
-      report.cells_after += new_z.size();
-      if (rebuild) {
-        for (const int z : new_z)
-          cells.push_back(key(x, y, z));
-      }
-      // Both sorted: a merge gives the cells to add and those to remove.
-      auto n = new_z.begin();
-      for (const auto& [lo, hi] : runs) {
-        for (int z = lo; z <= hi; ++z) {
-          while (n != new_z.end() && *n < z)
-            add.push_back(key(x, y, *n++));
-          if (n != new_z.end() && *n == z) {
-            ++n;
-          } else {
-            remove.push_back(key(x, y, z));
-          }
+    for (int y = columns.y0(); y < columns.y0() + columns.sizeY(); ++y)
+      diffColumn(columns, result, x, y, &add, &remove);
+  }
+  if (add.empty() && remove.empty()) return report;  // unchanged, values and all
+  if (columns.onlyFullyOccupied()) {
+    editCells(tree, add, remove);
+    return report;
+  }
+  std::vector<octomap::OcTreeKey> cells;
+  cells.reserve(result.numCells());
+  for (int x = result.x0(); x < result.x0() + result.sizeX(); ++x) {
+    for (int y = result.y0(); y < result.y0() + result.sizeY(); ++y) {
+      for (const Run& r : result.runs(x, y)) {
+        for (int z = r.first; z <= r.second; ++z) {
+          cells.emplace_back(static_cast<octomap::key_type>(x), static_cast<octomap::key_type>(y),
+                             static_cast<octomap::key_type>(z));
         }
       }
-      for (; n != new_z.end(); ++n)
-        add.push_back(key(x, y, *n));
     }
   }
-  report.cells_before = columns.numCells();
-  if (add.empty() && remove.empty()) return report;  // unchanged, values and all
-  if (rebuild) {
-    tree.clear();
-    editCells(tree, cells, {});
-  } else {
-    editCells(tree, add, remove);
-  }
+  tree.clear();
+  editCells(tree, cells, {});
   return report;
 }
 

@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <cstdio>
 #include <random>
 #include <set>
 #include <sstream>
@@ -7,6 +9,7 @@
 #include <tuple>
 #include <vector>
 
+#include "tracked_planner/common/status.h"
 #include "tracked_planner/terrain/column_runs.h"
 #include "tracked_planner/terrain/map_conditioning.h"
 #include "tracked_planner/terrain/map_loader.h"
@@ -84,10 +87,34 @@ TEST(OctreeEdit, RemovingEveryCellEmptiesTheTree) {
   EXPECT_FALSE(removeCell(*tree, keyOf({100, 100, 100})));
 }
 
-std::shared_ptr<octomap::OcTree> scan(const std::string& spec) {
+std::shared_ptr<octomap::OcTree> scan(const std::string& spec, double resolution = 0.05,
+                                      bool condition = false) {
   MapLoadOptions options;
-  options.resolution = 0.05;
+  options.resolution = resolution;
+  options.condition = condition;
   return loadMap(spec, options);
+}
+
+// The fraction of the columns with centres in the box that hold an occupied cell whose centre
+// lies in z_lo .. z_hi.
+double groundFraction(const octomap::OcTree& tree, double x0, double x1, double y0, double y1,
+                      double z_lo, double z_hi) {
+  const double res = tree.getResolution();
+  int n = 0, hit = 0;
+  for (double x = x0 + 0.5 * res; x < x1; x += res) {
+    for (double y = y0 + 0.5 * res; y < y1; y += res) {
+      ++n;
+      for (double z = (std::floor(z_lo / res) + 0.5) * res; z <= z_hi; z += res) {
+        if (z < z_lo) continue;
+        const octomap::OcTreeNode* node = tree.search(x, y, z);
+        if (node != nullptr && tree.isNodeOccupied(node)) {
+          ++hit;
+          break;
+        }
+      }
+    }
+  }
+  return n == 0 ? 0.0 : static_cast<double>(hit) / n;
 }
 
 // Conditioning edits a map as the loaders make it in place and rebuilds any other from its
@@ -127,6 +154,60 @@ TEST(MapConditioning, UnchangedMapKeepsItsValues) {
   EXPECT_EQ(report.dropped + report.moved, 0u);
   EXPECT_EQ(report.cells_after, report.cells_before);
   EXPECT_EQ(bytes(tree), before);
+}
+
+// Issue 15's holes: scanned floors whose points are sparser than the voxels or that lost
+// samples are continuous ground after conditioning, at the floor's height.
+TEST(MapConditioning, HolesInScannedGroundAreFilled) {
+  for (const char* spec : {"scan:spacing=0.07,seed=2:builtin:flat",
+                           "scan:spacing=0.06,noise=0.005,seed=3:builtin:flat",
+                           "scan:dropout=0.6,noise=0.01,seed=4:builtin:flat"}) {
+    SCOPED_TRACE(spec);
+    const auto raw = scan(spec);
+    // The floor's samples lie at z = 0 +- noise: its top cells are centred at -0.025 or 0.025.
+    const double before = groundFraction(*raw, -1.0, 4.0, -1.5, 1.5, -0.03, 0.03);
+    octomap::OcTree tree(*raw);
+    const ConditioningReport report = conditionMap(tree, {});
+    const double after = groundFraction(tree, -1.0, 4.0, -1.5, 1.5, -0.03, 0.03);
+    std::printf("%s: ground %.3f raw, %.3f conditioned, %zu filled\n", spec, before, after,
+                report.filled);
+    EXPECT_LT(before, 0.97);  // the scan has holes to fill
+    EXPECT_EQ(after, 1.0);
+    EXPECT_GT(report.filled, 0u);
+    // Nothing above the floor.
+    EXPECT_EQ(groundFraction(tree, -1.0, 4.0, -1.5, 1.5, 0.07, 0.5), 0.0);
+  }
+}
+
+// A 0.3 m trench (builtin:gap) stays a trench at 0.05 and 0.1 m voxels, noise and all, while
+// the floor on either side is filled: conditioning adds nothing near the floor's level inside
+// it (at 0.1 m the trench leaves one empty column; its rims are walls).
+TEST(MapConditioning, GapsWiderThanTheMaxHoleStay) {
+  for (const double res : {0.05, 0.1}) {
+    SCOPED_TRACE("resolution " + std::to_string(res));
+    const char* spec = "scan:spacing=0.04,noise=0.01,dropout=0.2,seed=5:builtin:gap:w=0.3";
+    const auto raw = scan(spec, res);
+    const auto map = scan(spec, res, /*condition=*/true);
+    // The trench spans x 2.0 .. 2.3; the floor is at z = 0, its top cells centred at +-res / 2.
+    const double inside = groundFraction(*map, 2.0 + res, 2.3 - res, -1.5, 1.5, -0.15, 0.15);
+    EXPECT_EQ(inside, groundFraction(*raw, 2.0 + res, 2.3 - res, -1.5, 1.5, -0.15, 0.15));
+    EXPECT_LE(inside, 0.02);  // a few noisy samples of the far wall
+    // Holes next to the rims stay (a rim is no support); the floor beyond is whole.
+    EXPECT_EQ(groundFraction(*map, 0.0, 1.8, -1.5, 1.5, -0.06, 0.06), 1.0);
+    EXPECT_EQ(groundFraction(*map, 2.5, 4.0, -1.5, 1.5, -0.06, 0.06), 1.0);
+  }
+}
+
+TEST(MapConditioning, BadSettingsAreTypedErrors) {
+  octomap::OcTree tree(*loadMap("builtin:flat"));
+  ConditioningSettings s;
+  s.max_hole = -0.1;
+  EXPECT_THROW(conditionMap(tree, s), Error);
+  s.max_hole = std::nan("");
+  EXPECT_THROW(conditionMap(tree, s), Error);
+  s = {};
+  s.solid_depth = -1.0;
+  EXPECT_THROW(conditionMap(tree, s), Error);
 }
 
 }  // namespace
