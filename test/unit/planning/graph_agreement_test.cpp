@@ -126,7 +126,8 @@ TEST(GraphAgreement, DISABLED_RealScanAgreesAtLeast95Percent) {
   EXPECT_GE(r.progressedFraction(), 0.95);
 }
 
-// The real scan's agreement as measured (31 of these 40), so it does not get worse unnoticed.
+// The real scan's agreement as measured (31 of these 40; 30 since conditioning fills holes and
+// runs three median passes), so it does not get worse unnoticed.
 TEST(GraphAgreement, RealScanAgreementStaysAtItsMeasuredLevel) {
   if (!std::ifstream(kRealScan).good()) GTEST_SKIP() << "real scan not present at " << kRealScan;
   const AgreementReport r = runAgreement(realScan(), 40);
