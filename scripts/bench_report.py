@@ -78,7 +78,8 @@ def summarise(runs):
                if r.get("time_s", 0) > 0 and "simulated_time_s" in r]
         rate = [r["propagations"] / r["time_s"] for r in rs
                 if r.get("time_s", 0) > 0 and "propagations" in r]
-        floor_ratio = [r["propagations"] / (r["path_duration_s"] / r["propagation_step_s"] * max(r["k"], 1))
+        floor_ratio = [r["propagations"] /
+                       (r["path_duration_s"] / r["propagation_step_s"] * r.get("_floor_k", max(r["k"], 1)))
                        for r in ok if r.get("path_duration_s", 0) > 0 and r.get("propagation_step_s")]
         replay_s = [r.get("surface_replayed_s", r["path_duration_s"]) / r["surface_replay_s"]
                     for r in ok
@@ -228,7 +229,8 @@ def floor_table(rows):
         return []
     return ["", "Propagations against the perfect-heuristic floor: a heuristic that always ranked "
             "the right control first would propagate k candidates for each propagation step of "
-            "the path, floor = path duration / propagation step (0.1 s) x k. Ratio = median over "
+            "the path (one when the candidates are ranked lazily, `candidate_evaluation: lazy`), "
+            "floor = path duration / propagation step (0.1 s) x k (or 1). Ratio = median over "
             "solved runs of propagations / that run's floor.", "",
             "| scenario | configuration | propagations (median) | floor (implied) | ratio |",
             "|---|---|---:|---:|---:|"] + lines
@@ -593,6 +595,11 @@ def main():
         report["_file"] = path
         reports.append(report)
         name = "Run %s" % chr(ord("A") + i)
+        # Lazily ranked candidates (the planner config says so) simulate one per path step at best.
+        lazy = any("candidate_evaluation: lazy" in str(text)
+                   for text in report.get("configs", {}).values())
+        for r in report["runs"]:
+            r["_floor_k"] = 1 if lazy else max(r["k"], 1)
         rows = summarise(report["runs"])
         for r in rows:
             r["_limit"] = report["time_limit_s"]
