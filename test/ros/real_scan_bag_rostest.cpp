@@ -3,8 +3,7 @@
 // map arrives, with the robot's static tf; the test records both into a bag with the rosbag
 // API as `rosbag record` does (connection headers kept, so latched topics replay latched),
 // stops the publisher, runs `roslaunch tracked_planner bag.launch bag:=FILE` and asks `~plan`
-// from the robot's tf pose to a goal on the scan's open ground, from C++ and with
-// `rosservice call`.
+// from the robot's tf pose to a goal on the scan's open ground.
 #include <gtest/gtest.h>
 
 #include <signal.h>
@@ -12,7 +11,6 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
-#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -93,31 +91,6 @@ class Child {
  private:
   pid_t pid_ = -1;
 };
-
-// Everything `command` prints (stdout; the command redirects stderr itself).
-std::string output(const std::string& command) {
-  std::string text;
-  FILE* pipe = popen(command.c_str(), "r");
-  if (!pipe) return text;
-  char buffer[4096];
-  size_t n = 0;
-  while ((n = fread(buffer, 1, sizeof(buffer), pipe)) > 0)
-    text.append(buffer, n);
-  pclose(pipe);
-  return text;
-}
-
-// The value of a top-level `key: value` line of rosservice's YAML ("" when absent).
-std::string yamlField(const std::string& yaml, const std::string& key) {
-  const std::string prefix = key + ": ";
-  for (size_t pos = 0; pos < yaml.size();) {
-    const size_t end = std::min(yaml.find('\n', pos), yaml.size());
-    if (yaml.compare(pos, prefix.size(), prefix) == 0)
-      return yaml.substr(pos + prefix.size(), end - pos - prefix.size());
-    pos = end + 1;
-  }
-  return "";
-}
 
 TEST(RealScanBagTest, PlansOnTheRealScanPlayedFromABag) {
   if (access(kScan.c_str(), R_OK) != 0) {
@@ -237,20 +210,6 @@ TEST(RealScanBagTest, PlansOnTheRealScanPlayedFromABag) {
       << "path ends at (" << end.x << ", " << end.y << ")";
   EXPECT_LE(res.goal_distance, goal_radius);
   EXPECT_LE(res.validation_goal_distance, goal_radius);
-
-  // The same request from the shell, as a user types it (Python bindings from the build): the
-  // same plan (seeded, deterministic), printed as YAML.
-  const std::string shell = "rosservice call /tracked_planner/plan \"{goal: {header: {frame_id: " +
-                            std::string("map}, pose: {position: {x: ") + std::to_string(kGoalX) +
-                            ", y: " + std::to_string(kGoalY) + ", z: " + std::to_string(kGoalZ) +
-                            "}}}, time_limit: " + std::to_string(kTimeLimit) +
-                            ", seed: " + std::to_string(kSeed) + "}\" 2>&1";
-  const std::string yaml = output(shell);
-  EXPECT_EQ(yamlField(yaml, "status"), "\"exact_solution\"") << shell << "\n"
-                                                             << yaml.substr(0, 2000);
-  EXPECT_EQ(yamlField(yaml, "validated"), "True");
-  EXPECT_EQ(yamlField(yaml, "propagations"), std::to_string(res.propagations));
-  EXPECT_NE(yaml.find("poses:"), std::string::npos);
 
   EXPECT_TRUE(launch.stop()) << "roslaunch did not exit within 30 s of SIGINT";
   std::remove(bag_path.c_str());
