@@ -21,8 +21,8 @@ planning::LoadedScenario loadBenchScenario(const std::string& name,
 std::vector<std::string> allBenchScenarios(const std::string& real_scan_path) {
   std::vector<std::string> names = planning::scenarioNames();
   if (std::ifstream(real_scan_path).good()) {
-    for (const auto& n : planning::realScanScenarioNames())
-      names.push_back(n);
+    const std::vector<std::string> real = planning::realScanScenarioNames();
+    names.insert(names.end(), real.begin(), real.end());
   }
   return names;
 }

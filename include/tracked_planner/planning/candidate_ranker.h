@@ -83,10 +83,14 @@ class CandidateRanker {
   unsigned simulate(std::size_t i, const ompl::base::State* source);
   /// Simulates and scores candidates order_[begin, end) on the workers.
   void evaluate(std::size_t begin, std::size_t end, const ompl::base::State* source);
-  /// Orders the candidates by predicted h into order_; predicted_ holds each one's h.
-  void predict(const ompl::base::State* source);
-  /// Fits the predictor to the candidates order_[begin, end) simulated from `source`.
-  void learn(std::size_t begin, std::size_t end, const ompl::base::State* source);
+  /// Orders the candidates by predicted h into order_ from a source state with chassis pose
+  /// `chassis` and ground contact `contact`; predicted_ holds each one's h.
+  void predict(const Eigen::Isometry3d& chassis, const Eigen::Vector3d& contact);
+  /// Fits the predictor to the candidates order_[begin, end) simulated from that source.
+  void learn(std::size_t begin, std::size_t end, const Eigen::Isometry3d& chassis,
+             const Eigen::Vector3d& contact);
+  /// The control values of candidate i.
+  double* values(std::size_t i) const;
 
   const ompl::control::SpaceInformation* si_;
   const PhysicsStateSpace* space_;

@@ -74,13 +74,14 @@ void CandidateRanker::evaluate(std::size_t begin, std::size_t end,
   });
 }
 
-void CandidateRanker::predict(const ompl::base::State* source) {
-  const Eigen::Isometry3d chassis = space_->chassisPose(source);
-  const Eigen::Vector3d contact = space_->contactPoint(source);
+double* CandidateRanker::values(std::size_t i) const {
+  return controls_[i]->as<ompl::control::RealVectorControlSpace::ControlType>()->values;
+}
+
+void CandidateRanker::predict(const Eigen::Isometry3d& chassis, const Eigen::Vector3d& contact) {
   const double dt = si_->getPropagationStepSize();
   for (std::size_t i = 0; i < controls_.size(); ++i) {
-    const double* u =
-        controls_[i]->as<ompl::control::RealVectorControlSpace::ControlType>()->values;
+    const double* u = values(i);
     const double h =
         heuristic_->h(predictor_.predict(chassis, contact, u[0], u[1], durations_[i] * dt));
     predicted_[i] = std::isfinite(h) ? h : std::numeric_limits<double>::infinity();
@@ -90,16 +91,14 @@ void CandidateRanker::predict(const ompl::base::State* source) {
                    [&](std::size_t a, std::size_t b) { return predicted_[a] < predicted_[b]; });
 }
 
-void CandidateRanker::learn(std::size_t begin, std::size_t end, const ompl::base::State* source) {
-  const Eigen::Isometry3d chassis = space_->chassisPose(source);
-  const Eigen::Vector3d contact = space_->contactPoint(source);
+void CandidateRanker::learn(std::size_t begin, std::size_t end, const Eigen::Isometry3d& chassis,
+                            const Eigen::Vector3d& contact) {
   const double dt = si_->getPropagationStepSize();
   for (std::size_t j = begin; j < end; ++j) {
     const std::size_t i = order_[j];
     if (kept_steps_[i] < si_->getMinControlDuration()) continue;
     const ompl::base::State* last = motions_[i][kept_steps_[i] - 1];
-    const double* u =
-        controls_[i]->as<ompl::control::RealVectorControlSpace::ControlType>()->values;
+    const double* u = values(i);
     predictor_.observe(chassis, contact, space_->chassisPose(last), space_->contactPoint(last),
                        u[0], u[1], kept_steps_[i] * dt);
   }
@@ -112,9 +111,7 @@ unsigned CandidateRanker::choose(const ompl::base::State* source, ompl::control:
   const unsigned min_steps = si_->getMinControlDuration();
   const unsigned max_steps = si_->getMaxControlDuration();
   for (std::size_t i = 0; i < k; ++i) {
-    candidates_.draw(PhysicsStateSpace::snapshot(source),
-                     controls_[i]->as<ompl::control::RealVectorControlSpace::ControlType>()->values,
-                     rng_);
+    candidates_.draw(PhysicsStateSpace::snapshot(source), values(i), rng_);
     durations_[i] = static_cast<unsigned>(
         rng_.uniformInt(static_cast<int>(min_steps), static_cast<int>(max_steps)));
   }
@@ -135,17 +132,19 @@ unsigned CandidateRanker::choose(const ompl::base::State* source, ompl::control:
   };
   // Lazily in rounds of `batch` in the order of predicted h, else all k in one round.
   const bool lazy = settings_.lazy;
+  const Eigen::Isometry3d chassis = space_->chassisPose(source);
+  const Eigen::Vector3d contact = space_->contactPoint(source);
   if (lazy) {
-    predict(source);
+    predict(chassis, contact);
   } else {
     std::iota(order_.begin(), order_.end(), std::size_t{0});
   }
-  const double h_source = lazy ? heuristic_->h(space_->contactPoint(source)) : 0.0;
+  const double h_source = lazy ? heuristic_->h(contact) : 0.0;
   const std::size_t batch = lazy ? std::min(k, static_cast<std::size_t>(settings_.batch)) : k;
   for (std::size_t next = 0; next < k;) {
     const std::size_t end = std::min(k, next + batch);
     evaluate(next, end, source);
-    if (lazy) learn(next, end, source);
+    if (lazy) learn(next, end, chassis, contact);
     for (std::size_t j = next; j < end; ++j)
       consider(order_[j]);
     next = end;

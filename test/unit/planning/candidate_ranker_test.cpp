@@ -16,6 +16,19 @@ constexpr unsigned kMinSteps = 2;
 constexpr unsigned kMaxSteps = 20;
 constexpr int kCalls = 200;
 
+// A ranker over the fixture's two-track controls with the default candidates.
+std::unique_ptr<CandidateRanker> makeRanker(
+    const test::PropagationFixture& f,
+    const std::shared_ptr<const traversability::Heuristic>& heuristic,
+    const RankingSettings& settings) {
+  CandidateControls candidates(
+      f.si->getControlSpace()->as<oc::RealVectorControlSpace>()->getBounds(), 0,
+      planning::CandidateSampling(), f.sim->snapshotFlipperTargets());
+  return std::make_unique<CandidateRanker>(
+      f.si.get(), f.space.get(), f.propagator.get(), nullptr, heuristic, std::move(candidates),
+      settings, std::make_shared<WorkerPool>(1), std::make_shared<SearchStats>());
+}
+
 // Full speed ahead towards a map bound 0.6 m in front of the robot: every candidate is the same
 // motion, only its duration (2-20 steps) differs, so its first invalid step is known.
 struct ForwardToTheBound {
@@ -54,19 +67,14 @@ struct ForwardToTheBound {
 
   // How often each kept step count comes back from kCalls choices, one candidate each.
   std::map<unsigned, int> keptSteps(unsigned backoff) {
-    CandidateControls candidates(
-        f.si->getControlSpace()->as<oc::RealVectorControlSpace>()->getBounds(), 0,
-        planning::CandidateSampling(), f.sim->snapshotFlipperTargets());
     RankingSettings settings;
     settings.k = 1;
     settings.failure_backoff = backoff;
-    CandidateRanker ranker(f.si.get(), f.space.get(), f.propagator.get(), nullptr, heuristic,
-                           std::move(candidates), settings, std::make_shared<WorkerPool>(1),
-                           std::make_shared<SearchStats>());
+    const auto ranker = makeRanker(f, heuristic, settings);
     oc::Control* u = f.si->allocControl();
     std::map<unsigned, int> counts;
     for (int i = 0; i < kCalls; ++i)
-      ++counts[ranker.choose(start.get(), u, nullptr)];
+      ++counts[ranker->choose(start.get(), u, nullptr)];
     f.si->freeControl(u);
     return counts;
   }
@@ -119,23 +127,18 @@ TEST(CandidateRanker, LazyRankingSimulatesAFractionForMostOfTheProgress) {
     double mean_h;
   };
   const auto run = [&](bool lazy) {
-    CandidateControls candidates(
-        f.si->getControlSpace()->as<oc::RealVectorControlSpace>()->getBounds(), 0,
-        planning::CandidateSampling(), f.sim->snapshotFlipperTargets());
     RankingSettings settings;
     settings.k = 8;
     settings.lazy = lazy;
     settings.track_separation = 2.0 * f.robot.vehicle.track_y;
-    CandidateRanker ranker(f.si.get(), f.space.get(), f.propagator.get(), nullptr, heuristic,
-                           std::move(candidates), settings, std::make_shared<WorkerPool>(1),
-                           std::make_shared<SearchStats>());
+    const auto ranker = makeRanker(f, heuristic, settings);
     oc::Control* u = f.si->allocControl();
     ob::ScopedState<> end(f.space);
     const std::size_t before = f.propagator->propagations();
     double h_sum = 0.0;
     constexpr int kChoices = 40;
     for (int i = 0; i < kChoices; ++i) {
-      EXPECT_GT(ranker.choose(start.get(), u, end.get()), 0u);
+      EXPECT_GT(ranker->choose(start.get(), u, end.get()), 0u);
       h_sum += heuristic->h(f.space->contactPoint(end.get()));
     }
     f.si->freeControl(u);
