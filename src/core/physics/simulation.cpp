@@ -269,18 +269,29 @@ void canonicaliseOrientation(dBodyID body) {
   const dQuaternion q = {current[0], current[1], current[2], current[3]};
   const double norm2 = q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3];
   if (!std::isfinite(norm2) || norm2 < 0.25) return;  // broken body: health() reports it
-  for (int radius = 1; radius <= 4; ++radius) {
+  // Growing boxes of ulps, each in code order (a box's inner points failed in the box before;
+  // the first box's centre is q itself), with each component moved -4..4 ulps computed once.
+  constexpr int kMaxUlps = 4;
+  double shifted[4][2 * kMaxUlps + 1];
+  for (int i = 0; i < 4; ++i) {
+    shifted[i][kMaxUlps] = q[i];
+    for (int u = 1; u <= kMaxUlps; ++u) {
+      shifted[i][kMaxUlps + u] = std::nextafter(shifted[i][kMaxUlps + u - 1], 2.0);
+      shifted[i][kMaxUlps - u] = std::nextafter(shifted[i][kMaxUlps - u + 1], -2.0);
+    }
+  }
+  for (int radius = 1; radius <= kMaxUlps; ++radius) {
     const int width = 2 * radius + 1;
     const int count = width * width * width * width;
     for (int code = 0; code < count; ++code) {
       dQuaternion c;
+      bool inner = radius > 1;
       for (int i = 0, rest = code; i < 4; ++i, rest /= width) {
         const int ulps = rest % width - radius;
-        c[i] = q[i];
-        for (int u = 0; u < std::abs(ulps); ++u)
-          c[i] = std::nextafter(c[i], ulps > 0 ? 2.0 : -2.0);
+        inner = inner && std::abs(ulps) < radius;
+        c[i] = shifted[i][kMaxUlps + ulps];
       }
-      if (isFixed(c)) {
+      if (!inner && isFixed(c)) {
         dBodySetQuaternion(body, c);
         return;
       }
