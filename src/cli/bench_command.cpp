@@ -378,9 +378,11 @@ void runBench(const BenchArgs& a, const std::string& command) {
                    m.contains("timings_s") ? m["timings_s"].value("total", 0.0) : -1.0);
       report["maps"].push_back(m);
     }
-    for (const Cell& c : cells) {
-      for (int i = 0; i < a.seeds; ++i) {
-        const int seed = a.first_seed + i;
+    // Seed by seed, every cell in turn: the configurations compared side by side share the
+    // machine's load as it changes during the run.
+    for (int i = 0; i < a.seeds; ++i) {
+      const int seed = a.first_seed + i;
+      for (const Cell& c : cells) {
         const double load = load1();
         const ChildOutcome o = runInChild(
             [&](ChildChannel& ch) {
@@ -406,7 +408,7 @@ void runBench(const BenchArgs& a, const std::string& command) {
                      r.value("peak_rss_mb", 0.0), chain.c_str());
         report["runs"].push_back(r);
       }
-      // Written after every cell, so an interrupted long matrix keeps what it measured.
+      // Written after every round, so an interrupted long matrix keeps what it measured.
       report["load_end"] = load1();
       report["elapsed_s"] = secondsSince(t_all);
       writeReport(a, report);
