@@ -9,6 +9,7 @@
 #include <ompl/util/RandomNumbers.h>
 
 #include "tracked_planner/planning/candidate_controls.h"
+#include "tracked_planner/planning/contact_goal.h"
 #include "tracked_planner/planning/motion_predictor.h"
 #include "tracked_planner/planning/physics_state_space.h"
 #include "tracked_planner/planning/replay_propagator.h"
@@ -71,6 +72,11 @@ class CandidateRanker {
   CandidateRanker(const CandidateRanker&) = delete;
   CandidateRanker& operator=(const CandidateRanker&) = delete;
 
+  /// @brief Candidates end at their first state in `goal` (borrowed; null, the default: they
+  /// run their whole duration): the search tests only a motion's last state for the goal, so
+  /// a motion that crossed the region would otherwise not count as reaching it.
+  void setGoal(const ContactGoal* goal) { goal_ = goal; }
+
   /// @brief The best candidate from `source`: its control into `control`, its final kept
   /// state into `dest` if not null. Returns how many propagation steps of it are kept (all
   /// valid), 0 when no candidate kept the minimum duration.
@@ -78,8 +84,9 @@ class CandidateRanker {
                   ompl::base::State* dest);
 
  private:
-  /// Simulates candidate i for its duration; its states (the first invalid one included)
-  /// go to motions_[i]; returns how many of them it keeps (see the class comment).
+  /// Simulates candidate i for its duration, or until it is in the goal; its states (the
+  /// first invalid one included) go to motions_[i]; returns how many of them it keeps (see the
+  /// class comment).
   unsigned simulate(std::size_t i, const ompl::base::State* source);
   /// Simulates and scores candidates order_[begin, end) on the workers.
   void evaluate(std::size_t begin, std::size_t end, const ompl::base::State* source);
@@ -96,6 +103,7 @@ class CandidateRanker {
   const PhysicsStateSpace* space_;
   const ompl::control::StatePropagator* physics_;
   ReplayPropagator* replay_;
+  const ContactGoal* goal_ = nullptr;
   std::shared_ptr<const traversability::Heuristic> heuristic_;
   std::shared_ptr<WorkerPool> workers_;
   std::shared_ptr<SearchStats> stats_;

@@ -42,6 +42,10 @@ class ContactGoal : public ompl::base::GoalRegion {
   /// @brief The same measure for a chassis pose (e.g. the end of a re-simulation).
   double distanceOf(const Eigen::Isometry3d& chassis) const;
 
+  /// @brief Whether the state is in the region, without recording it as reached (for
+  /// candidate motions the search may not keep).
+  bool contains(const ompl::base::State* state) const;
+
   /// @brief Reports h as the distance of states outside the goal (see the class comment).
   void rankByHeuristic(std::shared_ptr<const traversability::Heuristic> heuristic) {
     heuristic_ = std::move(heuristic);

@@ -58,6 +58,9 @@ unsigned CandidateRanker::simulate(std::size_t i, const ompl::base::State* sourc
       return valid >= backoff + si_->getMinControlDuration() ? valid - backoff : 0;
     }
     from = motion[valid];
+    if (goal_ != nullptr && valid + 1 >= si_->getMinControlDuration() && goal_->contains(from)) {
+      return valid + 1;
+    }
   }
   return durations_[i];
 }

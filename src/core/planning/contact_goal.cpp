@@ -39,6 +39,10 @@ double ContactGoal::distanceGoal(const ompl::base::State* state) const {
   return distanceOf(space_->chassisPose(state));
 }
 
+bool ContactGoal::contains(const ompl::base::State* state) const {
+  return distanceGoal(state) <= getThreshold();
+}
+
 bool ContactGoal::isSatisfied(const ompl::base::State* state, double* distance) const {
   const Eigen::Isometry3d chassis = space_->chassisPose(state);
   const Eigen::Vector3d contact = contactPointOf(chassis, space_->groundOffset());

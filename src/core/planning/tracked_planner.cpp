@@ -165,6 +165,7 @@ Problem buildProblem(const std::shared_ptr<const octomap::OcTree>& map,
                                          request.goal_yaw, s.goal_yaw_tolerance_deg * M_PI / 180.0);
   // The heuristic guides where the tree grows as well as which control it takes.
   if (s.use_heuristic && s.progress_by_heuristic) p.goal->rankByHeuristic(heuristic);
+  if (p.ranker) p.ranker->setGoal(p.goal.get());
   p.pdef->setGoal(p.goal);
   p.planner = makePlanner(s.planner, p.si, s.planner_params);
   p.planner->setProblemDefinition(p.pdef);
