@@ -126,7 +126,8 @@ void setControlSamplers(Problem& p, const PlannerSettings& s, const ControlLayou
 Problem buildProblem(const std::shared_ptr<const octomap::OcTree>& map,
                      const physics::RobotConfig& robot, const PlanRequest& request,
                      const std::shared_ptr<const traversability::Heuristic>& heuristic,
-                     physics::Simulation& start_sim) {
+                     const std::shared_ptr<SimulationPool>& pool,
+                     const physics::Simulation& start_sim) {
   const PlannerSettings& s = request.settings;
   Problem p;
   p.space = std::make_shared<PhysicsStateSpace>(
@@ -136,9 +137,6 @@ Problem buildProblem(const std::shared_ptr<const octomap::OcTree>& map,
   p.cspace->setBounds(layout.bounds());
   p.si = std::make_shared<oc::SpaceInformation>(p.space, p.cspace);
 
-  auto pool = std::make_shared<SimulationPool>([map, &robot, model = s.model] {
-    return std::make_unique<physics::Simulation>(map, robot.vehicle, model, robot.world);
-  });
   p.checks = validationChecksFor(s);
   p.propagator =
       std::make_shared<PhysicsPropagator>(p.si.get(), p.space.get(), pool, layout, p.checks.health);
@@ -387,7 +385,12 @@ PlanResult TrackedPlanner::planOrThrow(const PlanRequest& request, const PlanCal
   }
 
   result.start = placedStart(request.start);
-  physics::Simulation start_sim(map_, robot_.vehicle, s.model, robot_.world);
+  // The world that places the start is the calling thread's world of the search: one world
+  // (ODE bodies, the terrain's bounds walk) fewer to build inside the timed search.
+  auto pool = std::make_shared<SimulationPool>([map = map_, &robot = robot_, model = s.model] {
+    return std::make_unique<physics::Simulation>(map, robot.vehicle, model, robot.world);
+  });
+  physics::Simulation& start_sim = pool->forThisThread();
   const Eigen::Vector4d& start = *result.start;
   start_sim.placeRobot(start[0], start[1], start[2], start[3]);
   result.h_start =
@@ -397,7 +400,7 @@ PlanResult TrackedPlanner::planOrThrow(const PlanRequest& request, const PlanCal
                 "the goal cannot be reached from the start on the terrain graph");
   }
 
-  Problem problem = buildProblem(map_, robot_, request, heuristic, start_sim);
+  Problem problem = buildProblem(map_, robot_, request, heuristic, pool, start_sim);
   const SearchStop stop(callbacks.cancel, s.time_limit, treeCap(*problem.space, s.max_tree_states));
   const ob::PlannerStatus status =
       search(problem, stop, s, callbacks, start_sim.stepTime(), &result);
