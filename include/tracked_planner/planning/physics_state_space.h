@@ -1,6 +1,7 @@
 #pragma once
 
 #include <atomic>
+#include <functional>
 
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <Eigen/Geometry>
@@ -39,8 +40,18 @@ class PhysicsStateSpace : public ompl::base::RealVectorStateSpace {
   void enforceBounds(ompl::base::State*) const override {}
   /// @brief Samples chassis positions in the bounds (RRT/SST targets).
   ompl::base::StateSamplerPtr allocDefaultStateSampler() const override;
-  /// @brief The chassis-position projection with 0.25 m cells.
+  /// @brief The chassis-position projection with 0.25 m cells (see separateGoalInProjection).
   void registerProjections() override;
+
+  /// @brief Whether a state is in the goal region.
+  using GoalTest = std::function<bool(const ompl::base::State*)>;
+
+  /// @brief Makes the default projection tell the states `in_goal` accepts from the rest (a
+  /// fourth coordinate): KPIECE1 keeps a new motion only when it reaches a cell that is new or
+  /// covered less than the average, so it dropped most motions into a goal region whose cells
+  /// the tree already covered around it, without testing them for the goal. Call before the
+  /// planner's setup.
+  void separateGoalInProjection(GoalTest in_goal);
   /// @brief RealVectorStateSpace's, counted (liveStates()).
   ompl::base::State* allocState() const override;
   /// @brief RealVectorStateSpace's, counted (liveStates()).

@@ -47,19 +47,25 @@ class ChassisPositionSampler : public ob::StateSampler {
   const PhysicsStateSpace* space_;
 };
 
+// The chassis position in 0.25 m cells and, with a goal test, whether the state is in the goal
+// (a fourth coordinate, 0 or 1, in cells of 1).
 class ChassisProjection : public ob::ProjectionEvaluator {
  public:
-  explicit ChassisProjection(const PhysicsStateSpace* space)
-      : ob::ProjectionEvaluator(space), space_(space) {
-    setCellSizes(std::vector<double>(3, 0.25));
+  ChassisProjection(const PhysicsStateSpace* space, PhysicsStateSpace::GoalTest in_goal)
+      : ob::ProjectionEvaluator(space), space_(space), in_goal_(std::move(in_goal)) {
+    std::vector<double> sizes(3, 0.25);
+    if (in_goal_) sizes.push_back(1.0);
+    setCellSizes(sizes);
   }
-  unsigned int getDimension() const override { return 3; }
+  unsigned int getDimension() const override { return in_goal_ ? 4 : 3; }
   void project(const ob::State* state, Eigen::Ref<Eigen::VectorXd> projection) const override {
-    projection = space_->chassisPosition(state);
+    projection.head<3>() = space_->chassisPosition(state);
+    if (in_goal_) projection[3] = in_goal_(state) ? 1.0 : 0.0;
   }
 
  private:
   const PhysicsStateSpace* space_;
+  PhysicsStateSpace::GoalTest in_goal_;
 };
 
 }  // namespace
@@ -127,7 +133,11 @@ ob::StateSamplerPtr PhysicsStateSpace::allocDefaultStateSampler() const {
 }
 
 void PhysicsStateSpace::registerProjections() {
-  registerDefaultProjection(std::make_shared<ChassisProjection>(this));
+  registerDefaultProjection(std::make_shared<ChassisProjection>(this, nullptr));
+}
+
+void PhysicsStateSpace::separateGoalInProjection(GoalTest in_goal) {
+  registerDefaultProjection(std::make_shared<ChassisProjection>(this, std::move(in_goal)));
 }
 
 ompl::base::State* PhysicsStateSpace::allocState() const {

@@ -164,6 +164,8 @@ Problem buildProblem(const std::shared_ptr<const octomap::OcTree>& map,
   // The heuristic guides where the tree grows as well as which control it takes.
   if (s.use_heuristic && s.progress_by_heuristic) p.goal->rankByHeuristic(heuristic);
   if (p.ranker) p.ranker->setGoal(p.goal.get());
+  p.space->separateGoalInProjection(
+      [goal = p.goal.get()](const ob::State* state) { return goal->contains(state); });
   p.pdef->setGoal(p.goal);
   p.planner = makePlanner(s.planner, p.si, s.planner_params);
   p.planner->setProblemDefinition(p.pdef);
