@@ -37,7 +37,7 @@ struct RankingSettings {
 /// @brief The heuristic step of the method: sample k controls with durations, simulate each
 /// from the source step by step through the physics propagator (checking validity after every
 /// step, as SpaceInformation::propagateWhileValid does, so every candidate is a real simulated
-/// motion), rank the outcomes by h at their ground-contact point, keep the best.
+/// motion), rank the outcomes by h at their ground-contact point (see score()), keep the best.
 ///
 /// A candidate that turns invalid is cut back to `failure_backoff` steps before its first
 /// invalid state (dropped if that leaves less than the minimum duration): its last valid states
@@ -96,6 +96,10 @@ class CandidateRanker {
   /// Fits the predictor to the candidates order_[begin, end) simulated from that source.
   void learn(std::size_t begin, std::size_t end, const Eigen::Isometry3d& chassis,
              const Eigen::Vector3d& contact);
+  /// A candidate's score at its end's ground contact: h, and with a goal at least the metric
+  /// gap to the goal's disc (h is constant within a vertex spacing, 0 on every vertex in the
+  /// disc, blind to the last centimetres the goal test measures).
+  double score(const Eigen::Vector3d& contact) const;
   /// The control values of candidate i.
   double* values(std::size_t i) const;
 

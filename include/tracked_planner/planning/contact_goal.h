@@ -46,6 +46,12 @@ class ContactGoal : public ompl::base::GoalRegion {
   /// candidate motions the search may not keep).
   bool contains(const ompl::base::State* state) const;
 
+  /// @brief How far a ground contact point is outside the goal's disc (m; negative inside),
+  /// heading aside.
+  double gap(const Eigen::Vector3d& contact) const {
+    return (contact - goal_).norm() - getThreshold();
+  }
+
   /// @brief Reports h as the distance of states outside the goal (see the class comment).
   void rankByHeuristic(std::shared_ptr<const traversability::Heuristic> heuristic) {
     heuristic_ = std::move(heuristic);

@@ -72,9 +72,15 @@ void CandidateRanker::evaluate(std::size_t begin, std::size_t end,
     const std::size_t i = order_[begin + j];
     kept_steps_[i] = simulate(i, source);
     scores_[i] = kept_steps_[i] >= min_steps
-                     ? heuristic_->h(space_->contactPoint(motions_[i][kept_steps_[i] - 1]))
+                     ? score(space_->contactPoint(motions_[i][kept_steps_[i] - 1]))
                      : std::numeric_limits<double>::quiet_NaN();
   });
+}
+
+double CandidateRanker::score(const Eigen::Vector3d& contact) const {
+  const double h = heuristic_->h(contact);
+  if (goal_ == nullptr || !std::isfinite(h)) return h;
+  return std::max(h, goal_->gap(contact));
 }
 
 double* CandidateRanker::values(std::size_t i) const {
@@ -85,8 +91,7 @@ void CandidateRanker::predict(const Eigen::Isometry3d& chassis, const Eigen::Vec
   const double dt = si_->getPropagationStepSize();
   for (std::size_t i = 0; i < controls_.size(); ++i) {
     const double* u = values(i);
-    const double h =
-        heuristic_->h(predictor_.predict(chassis, contact, u[0], u[1], durations_[i] * dt));
+    const double h = score(predictor_.predict(chassis, contact, u[0], u[1], durations_[i] * dt));
     predicted_[i] = std::isfinite(h) ? h : std::numeric_limits<double>::infinity();
   }
   std::iota(order_.begin(), order_.end(), std::size_t{0});
@@ -142,7 +147,7 @@ unsigned CandidateRanker::choose(const ompl::base::State* source, ompl::control:
   } else {
     std::iota(order_.begin(), order_.end(), std::size_t{0});
   }
-  const double h_source = lazy ? heuristic_->h(contact) : 0.0;
+  const double h_source = lazy ? score(contact) : 0.0;
   const std::size_t batch = lazy ? std::min(k, static_cast<std::size_t>(settings_.batch)) : k;
   for (std::size_t next = 0; next < k;) {
     const std::size_t end = std::min(k, next + batch);
