@@ -128,10 +128,13 @@ void BM_LoadRaw(benchmark::State& state, const std::string& name) {
   state.counters["leaves"] = static_cast<double>(leaves);
 }
 
-// conditionMap alone, on a fresh copy of the raw tree each time.
-void BM_Condition(benchmark::State& state, const std::string& name) {
+// conditionMap alone, on a fresh copy of the raw tree each time; `full_median`: the later
+// median passes over every column (the reference the incremental ones must equal).
+void conditionCase(benchmark::State& state, const std::string& name, bool full_median) {
   const Source* s = sourceOrSkip(state, name);
   if (s == nullptr) return;
+  tp::terrain::ConditioningSettings settings;
+  settings.incremental_median = !full_median;
   const auto raw = tp::terrain::loadMap(s->pcd, loadOptions(*s, false));
   double seconds = 0.0;
   tp::terrain::ConditioningReport report;
@@ -141,7 +144,7 @@ void BM_Condition(benchmark::State& state, const std::string& name) {
     tree = std::make_unique<octomap::OcTree>(*raw);  // the last copy is freed here, untimed
     state.ResumeTiming();
     const double t0 = cpuNow();
-    report = tp::terrain::conditionMap(*tree, {});
+    report = tp::terrain::conditionMap(*tree, settings);
     seconds += since(t0);
   }
   setPerPoint(state, *s, seconds);
@@ -149,6 +152,12 @@ void BM_Condition(benchmark::State& state, const std::string& name) {
   state.counters["cells_after"] = static_cast<double>(report.cells_after);
   state.counters["s_per_1e6_cells"] =
       seconds / static_cast<double>(state.iterations()) / (report.cells_before * 1e-6);
+}
+void BM_Condition(benchmark::State& state, const std::string& name) {
+  conditionCase(state, name, false);
+}
+void BM_ConditionFullMedian(benchmark::State& state, const std::string& name) {
+  conditionCase(state, name, true);
 }
 
 // The traversability graph alone, as the planner builds it, on the conditioned map.
@@ -200,11 +209,13 @@ void BM_Pipeline(benchmark::State& state, const std::string& name) {
 TP_MAP_BENCH(BM_PcdRead, realscan, 10);
 TP_MAP_BENCH(BM_LoadRaw, realscan, 10);
 TP_MAP_BENCH(BM_Condition, realscan, 10);
+TP_MAP_BENCH(BM_ConditionFullMedian, realscan, 10);
 TP_MAP_BENCH(BM_Graph, realscan, 5);
 TP_MAP_BENCH(BM_Pipeline, realscan, 5);
 TP_MAP_BENCH(BM_PcdRead, rubble, 3);
 TP_MAP_BENCH(BM_LoadRaw, rubble, 3);
 TP_MAP_BENCH(BM_Condition, rubble, 3);
+TP_MAP_BENCH(BM_ConditionFullMedian, rubble, 3);
 TP_MAP_BENCH(BM_Pipeline, rubble, 2);
 
 BENCHMARK_MAIN();

@@ -49,8 +49,13 @@ class ColumnRuns {
   /// grid.
   Span runs(int x, int y) const {
     if (!contains(x, y)) return {nullptr, nullptr};
-    const std::size_t c = index(x, y);
-    return {runs_.data() + begin_[c], runs_.data() + begin_[c + 1]};
+    return runsAt(index(x, y));
+  }
+
+  /// @brief The runs of the column with grid index (x - x0()) * sizeY() + (y - y0()), which
+  /// must be on the grid (no check).
+  Span runsAt(std::size_t index) const {
+    return {runs_.data() + begin_[index], runs_.data() + begin_[index + 1]};
   }
 
   /// @brief Lowest x key of the grid (keys x0 .. x0 + sizeX() - 1).
@@ -66,10 +71,16 @@ class ColumnRuns {
   /// @brief True when every leaf of the tree was occupied at the clamping maximum, as the
   /// loaders make them (no free leaves, no other occupancy values).
   bool onlyFullyOccupied() const { return only_fully_occupied_; }
+  /// @brief True when OctoMap's updateInnerOccupancy() and prune() would not change the tree:
+  /// every inner node holds its children's maximum and none has eight leaf children of one
+  /// value (as the loaders and editCells() leave a tree).
+  bool pruned() const { return pruned_; }
 
  private:
   bool contains(int x, int y) const {
-    return x >= x0_ && y >= y0_ && x < x0_ + nx_ && y < y0_ + ny_;
+    // One unsigned comparison per axis: below x0 wraps to a large value.
+    return static_cast<unsigned>(x - x0_) < static_cast<unsigned>(nx_) &&
+           static_cast<unsigned>(y - y0_) < static_cast<unsigned>(ny_);
   }
   std::size_t index(int x, int y) const {
     return static_cast<std::size_t>(x - x0_) * static_cast<std::size_t>(ny_) +
@@ -79,6 +90,7 @@ class ColumnRuns {
   int x0_ = 0, y0_ = 0, nx_ = 0, ny_ = 0;
   std::size_t cells_ = 0;
   bool only_fully_occupied_ = true;
+  bool pruned_ = true;
   std::vector<std::uint32_t> begin_;  // nx * ny + 1 offsets into runs_
   std::vector<Run> runs_;
 };

@@ -20,6 +20,10 @@ struct ConditioningSettings {
   /// after hole filling. Sigma 20 mm with the plane 2 cm inside a 5 cm voxel leaves clusters
   /// one cell up after one pass (the surface robot turned 0.16 rad for 2.02), none after three.
   int median_passes = 3;
+  /// Median passes after the first evaluate only the columns with a change around them since
+  /// the last pass (every other column would stay as it is): the same cells for a fraction of
+  /// the work. False evaluates every column (a reference for tests).
+  bool incremental_median = true;
   /// Fill holes in continuous ground up to this wide (m; whole voxels, so 0.15 is 3 cells at
   /// 0.05 m and 1 at 0.1 m, none from 0.2 m): a column with nothing at the level of the
   /// nearest tops on either side along x, y or a diagonal, those tops within one cell of each

@@ -12,12 +12,17 @@ namespace tracked_planner::terrain {
 /// updateInnerOccupancy() and prune() after a batch.
 ///
 /// OctoMap's deleteNode() deletes a node left childless without freeing its child array (the
-/// node's destructor asserts on it); this removes such nodes through pruneNode(), which frees it.
+/// node's destructor asserts on it); this frees it.
 bool removeCell(octomap::OcTree& tree, const octomap::OcTreeKey& key);
 
-/// @brief Sets the finest-level cells `add` occupied at the clamping maximum and removes the
-/// cells `remove` (removeCell()), then updates inner occupancy and prunes.
+/// @brief Removes the cells `remove` (removeCell()) and sets the finest-level cells `add`
+/// occupied at the clamping maximum, then updates inner occupancy and prunes, giving the tree
+/// OctoMap's updateInnerOccupancy() and prune() would. Keys in any order (each list is
+/// walked in the tree's order, keys sharing their descent).
+/// @param pruned the tree is one those two calls would not change (every inner node holds its
+/// children's maximum, none has eight leaf children of one value; see
+/// ColumnRuns::pruned()): only the nodes on the edited paths are updated and pruned.
 void editCells(octomap::OcTree& tree, const std::vector<octomap::OcTreeKey>& add,
-               const std::vector<octomap::OcTreeKey>& remove);
+               const std::vector<octomap::OcTreeKey>& remove, bool pruned = false);
 
 }  // namespace tracked_planner::terrain

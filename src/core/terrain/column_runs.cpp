@@ -20,7 +20,7 @@ struct Piece {
 // Depth-first over the tree's nodes (OctoMap's leaf iterator keeps a stack of node copies and
 // costs several times this); `lo` is the node's lowest key, `side` its edge in cells.
 void collect(const octomap::OcTree& tree, const octomap::OcTreeNode* node, int side,
-             const int lo[3], std::vector<Piece>* pieces, bool* fully_occupied) {
+             const int lo[3], std::vector<Piece>* pieces, bool* fully_occupied, bool* pruned) {
   if (!tree.nodeHasChildren(node)) {
     if (node->getLogOdds() != tree.getClampingThresMaxLog()) *fully_occupied = false;
     if (!tree.isNodeOccupied(node)) return;
@@ -31,12 +31,28 @@ void collect(const octomap::OcTree& tree, const octomap::OcTreeNode* node, int s
     return;
   }
   const int half = side / 2;
+  // What updateInnerOccupancy() and prune() look at: the children's maximum, and eight leaf
+  // children of one value.
+  float max_child = -std::numeric_limits<float>::max(), leaf_value = 0.0F;
+  int leaves = 0;
+  bool leaves_equal = true;
+  for (unsigned c = 0; c < 8; ++c) {
+    if (!tree.nodeChildExists(node, c)) continue;
+    const octomap::OcTreeNode* child = tree.getNodeChild(node, c);
+    const float value = child->getLogOdds();
+    max_child = std::max(max_child, value);
+    if (!tree.nodeHasChildren(child)) {
+      if (leaves++ == 0) leaf_value = value;
+      leaves_equal = leaves_equal && value == leaf_value;
+    }
+  }
+  if (node->getLogOdds() != max_child || (leaves == 8 && leaves_equal)) *pruned = false;
   for (unsigned c = 0; c < 8; ++c) {
     if (!tree.nodeChildExists(node, c)) continue;
     // OctoMap's child index: bit 0 x, bit 1 y, bit 2 z.
     const int child_lo[3] = {lo[0] + ((c & 1) ? half : 0), lo[1] + ((c & 2) ? half : 0),
                              lo[2] + ((c & 4) ? half : 0)};
-    collect(tree, tree.getNodeChild(node, c), half, child_lo, pieces, fully_occupied);
+    collect(tree, tree.getNodeChild(node, c), half, child_lo, pieces, fully_occupied, pruned);
   }
 }
 
@@ -46,7 +62,8 @@ ColumnRuns::ColumnRuns(const octomap::OcTree& tree) {
   std::vector<Piece> pieces;
   if (tree.getRoot() != nullptr) {
     const int lo[3] = {0, 0, 0};
-    collect(tree, tree.getRoot(), 1 << tree.getTreeDepth(), lo, &pieces, &only_fully_occupied_);
+    collect(tree, tree.getRoot(), 1 << tree.getTreeDepth(), lo, &pieces, &only_fully_occupied_,
+            &pruned_);
   }
   if (pieces.empty()) {
     begin_.assign(1, 0);

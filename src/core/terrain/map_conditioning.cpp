@@ -22,17 +22,49 @@ constexpr int kMaxHolePasses = 8;
 constexpr double kRimFrom = 0.2;
 constexpr double kRimDepth = 1.0;
 
+// Column (x, y) of a grid and the columns around it. Maps made from one another share the
+// grid and its indices; a lookup by offset skips the bounds checks when every column within
+// `margin` of (x, y) is on the grid (the lookups are most of conditioning's work).
+class Around {
+ public:
+  Around(const ColumnRuns& grid, int x, int y, int margin)
+      : x_(x),
+        y_(y),
+        ny_(grid.sizeY()),
+        index_(static_cast<std::ptrdiff_t>(x - grid.x0()) * grid.sizeY() + (y - grid.y0())),
+        inside_(x - margin >= grid.x0() && x + margin < grid.x0() + grid.sizeX() &&
+                y - margin >= grid.y0() && y + margin < grid.y0() + grid.sizeY()) {}
+  // The runs of column (x + dx, y + dy) of `map`, on this grid; |dx|, |dy| <= margin.
+  ColumnRuns::Span runs(const ColumnRuns& map, int dx, int dy) const {
+    return inside_ ? map.runsAt(static_cast<std::size_t>(index_ + dx * ny_ + dy))
+                   : map.runs(x_ + dx, y_ + dy);
+  }
+
+ private:
+  int x_, y_;
+  std::ptrdiff_t ny_, index_;
+  bool inside_;
+};
+
+// True when the column has a cell in lo .. hi.
+bool anyCellIn(ColumnRuns::Span column, int lo, int hi) {
+  for (const Run& r : column) {
+    if (r.first > hi) return false;
+    if (r.second >= lo) return true;
+  }
+  return false;
+}
+
 // A top cell with at most one of its eight horizontal neighbours occupied and the nine cells
 // above it empty: a return in the air (dust, vegetation, the robot's own returns) or a single
 // noisy sample sticking one cell out of a floor.
-bool isolatedTop(const ColumnRuns& columns, int x, int y, int z) {
+bool isolatedTop(const ColumnRuns& columns, const Around& at, int z) {
   int lateral = 0;
   for (int dx = -1; dx <= 1; ++dx) {
     for (int dy = -1; dy <= 1; ++dy) {
-      if (columns.occupied(x + dx, y + dy, z + 1)) return false;
-      if ((dx != 0 || dy != 0) && columns.occupied(x + dx, y + dy, z) && ++lateral > 1) {
-        return false;
-      }
+      const ColumnRuns::Span column = at.runs(columns, dx, dy);
+      if (anyCellIn(column, z + 1, z + 1)) return false;
+      if ((dx != 0 || dy != 0) && anyCellIn(column, z, z) && ++lateral > 1) return false;
     }
   }
   return true;
@@ -42,22 +74,23 @@ bool isolatedTop(const ColumnRuns& columns, int x, int y, int z) {
 // it) over the 3 x 3 columns around (x, y), or z itself with fewer than five of them. A floor
 // whose noise straddles a voxel boundary has tops one cell up or down at random; the median
 // puts them back on the floor while edges of two cells or more are out of its reach.
-int medianTop(const ColumnRuns& columns, int x, int y, int z) {
-  int tops[9];
-  int n = 0;
+int medianTop(const ColumnRuns& columns, const Around& at, int z) {
+  int count[3] = {0, 0, 0};  // tops at z - 1, z, z + 1
   for (int dx = -1; dx <= 1; ++dx) {
     for (int dy = -1; dy <= 1; ++dy) {
-      for (const auto& run : columns.runs(x + dx, y + dy)) {
+      for (const auto& run : at.runs(columns, dx, dy)) {
         if (std::abs(run.second - z) <= 1) {
-          tops[n++] = run.second;
+          ++count[run.second - z + 1];
           break;
         }
       }
     }
   }
+  // The (n / 2)-th smallest of n tops, by their counts.
+  const int n = count[0] + count[1] + count[2];
   if (n < 5) return z;
-  std::nth_element(tops, tops + n / 2, tops + n);
-  return tops[n / 2];
+  if (n / 2 < count[0]) return z - 1;
+  return n / 2 < count[0] + count[1] ? z : z + 1;
 }
 
 // Collects new columns on the grid of `like`, column by column in index order, each one's
@@ -65,8 +98,14 @@ int medianTop(const ColumnRuns& columns, int x, int y, int z) {
 class RunsBuilder {
  public:
   explicit RunsBuilder(const ColumnRuns& like) : like_(like) {
-    begin_.reserve(static_cast<std::size_t>(like.sizeX()) * like.sizeY() + 1);
+    const std::size_t columns = static_cast<std::size_t>(like.sizeX()) * like.sizeY();
+    begin_.reserve(columns + 1);
     begin_.push_back(0);
+    // About as many runs as `like` has: no regrowth.
+    if (columns > 0) {
+      runs_.reserve(
+          static_cast<std::size_t>(like.runsAt(columns - 1).end() - like.runsAt(0).begin()) + 64);
+    }
   }
   // Cells lo .. hi (none when hi < lo), above this column's cells so far.
   void addRange(int lo, int hi) {
@@ -76,6 +115,17 @@ class RunsBuilder {
     } else {
       runs_.emplace_back(lo, hi);
     }
+  }
+  std::size_t numRuns() const { return runs_.size(); }
+  // Columns from .. to - 1 of a map on this grid, as they are (a block copy).
+  void copyColumns(const ColumnRuns& in, std::size_t from, std::size_t to) {
+    if (from >= to) return;
+    const Run* base = in.runsAt(from).begin();
+    const std::size_t shift = runs_.size(), first = begin_.size();
+    runs_.insert(runs_.end(), base, in.runsAt(to - 1).end());
+    begin_.resize(first + (to - from));
+    for (std::size_t c = from; c < to; ++c)
+      begin_[first + (c - from)] = static_cast<std::uint32_t>(shift + (in.runsAt(c).end() - base));
   }
   void endColumn() { begin_.push_back(static_cast<std::uint32_t>(runs_.size())); }
   ColumnRuns finish() {
@@ -97,45 +147,78 @@ void addSolid(int top, int bottom, int below_top, int depth_cells, RunsBuilder* 
 
 // Drops isolated tops and moves noisy ones (both decided on `in` as it is, so the result does
 // not depend on the order of the columns), and makes every top solid depth_cells down.
+// `evaluate` (grid order; empty: every column) limits the work to the flagged columns, the
+// others are copied as they are. Flags in `changed` the columns whose tops it changed (moved,
+// dropped, or merged into the run above).
 ColumnRuns cleanTops(const ColumnRuns& in, bool drop_isolated, bool smooth_tops, int depth_cells,
+                     const std::vector<char>& evaluate, std::vector<char>* changed,
                      ConditioningReport* report) {
   RunsBuilder out(in);
+  changed->assign(static_cast<std::size_t>(in.sizeX()) * in.sizeY(), 0);
+  std::size_t i = 0, copy_from = 0;  // columns copy_from .. i - 1 are copied as they are
   for (int x = in.x0(); x < in.x0() + in.sizeX(); ++x) {
-    for (int y = in.y0(); y < in.y0() + in.sizeY(); ++y) {
-      const ColumnRuns::Span runs = in.runs(x, y);
+    for (int y = in.y0(); y < in.y0() + in.sizeY(); ++y, ++i) {
+      const ColumnRuns::Span runs = in.runsAt(i);
+      if (runs.empty() || (!evaluate.empty() && !evaluate[i])) continue;
+      out.copyColumns(in, copy_from, i);
+      copy_from = i + 1;
+      const Around at(in, x, y, 1);
+      const std::size_t runs_before = out.numRuns();
+      bool moved = false;
       int below_top = std::numeric_limits<int>::min();  // top of the (new) run below
       for (std::size_t r = 0; r < runs.size(); ++r) {
         const auto [bottom, old_top] = runs[r];
         int top = old_top;
-        if (drop_isolated && isolatedTop(in, x, y, top)) {
+        if (drop_isolated && isolatedTop(in, at, top)) {
           ++report->dropped;
+          moved = true;
           if (top == bottom) continue;  // the run was that one cell
           --top;
         } else if (smooth_tops) {
-          const int median = medianTop(in, x, y, top);
+          const int median = medianTop(in, at, top);
           // Raising must leave a free cell under the run above.
           if (median < top ||
               (median > top && (r + 1 == runs.size() || runs[r + 1].first > top + 2))) {
             ++report->moved;
+            moved = true;
             top = median;
           }
         }
         addSolid(top, bottom, below_top, depth_cells, &out);
         below_top = top;
       }
+      if (moved || out.numRuns() - runs_before != runs.size()) (*changed)[i] = 1;
       out.endColumn();
     }
   }
+  out.copyColumns(in, copy_from, i);
   return out.finish();
 }
 
-// True when column (x, y) of `in` has a cell in lo .. hi.
-bool anyCellIn(const ColumnRuns& in, int x, int y, int lo, int hi) {
-  for (const Run& r : in.runs(x, y)) {
-    if (r.first > hi) return false;
-    if (r.second >= lo) return true;
+// The columns a median pass must evaluate after a pass whose changed tops are flagged in
+// `changed`: those with a flagged column among their 3 x 3, and any with a run shorter than
+// depth_cells (which the pass would make solid). Every other column took "stay" in the last
+// pass on the same tops around it, and its runs are solid, so the pass would copy it.
+std::vector<char> columnsToEvaluate(const ColumnRuns& in, const std::vector<char>& changed,
+                                    int depth_cells) {
+  const int nx = in.sizeX(), ny = in.sizeY();
+  std::vector<char> out(changed.size(), 0);
+  for (auto it = std::find(changed.begin(), changed.end(), 1); it != changed.end();
+       it = std::find(it + 1, changed.end(), 1)) {
+    const auto i = static_cast<std::size_t>(it - changed.begin());
+    const int u = static_cast<int>(i / ny), v = static_cast<int>(i % ny);
+    for (int a = std::max(0, u - 1); a <= std::min(nx - 1, u + 1); ++a) {
+      for (int b = std::max(0, v - 1); b <= std::min(ny - 1, v + 1); ++b)
+        out[static_cast<std::size_t>(a) * ny + b] = 1;
+    }
   }
-  return false;
+  for (std::size_t i = 0; i < out.size(); ++i) {
+    if (out[i]) continue;
+    for (const Run& r : in.runsAt(i)) {
+      if (r.second - r.first + 1 < depth_cells) out[i] = 1;
+    }
+  }
+  return out;
 }
 
 // What a hole is: at most `max_cells` columns across; ground around it, not the rim of a drop.
@@ -145,11 +228,11 @@ struct HoleRule {
   int rim_to = 0;    // ... down to this many cells below it
 };
 
-// True when the map as it came has a cell in column (x, y) from rule.rim_from to rule.rim_to
-// cells below z: the face of a drop (a trench's or step's wall, sampled) or its bottom. Ground
-// is thin there; conditioning makes it solid only solid_depth down.
-bool dropBelow(const ColumnRuns& raw, int x, int y, int z, const HoleRule& rule) {
-  return anyCellIn(raw, x, y, z - rule.rim_to, z - rule.rim_from);
+// True when the map as it came has a cell in its column (`raw`) from rule.rim_from to
+// rule.rim_to cells below z: the face of a drop (a trench's or step's wall, sampled) or its
+// bottom. Ground is thin there; conditioning makes it solid only solid_depth down.
+bool dropBelow(ColumnRuns::Span raw, int z, const HoleRule& rule) {
+  return anyCellIn(raw, z - rule.rim_to, z - rule.rim_from);
 }
 
 // The height a hole at column (x, y) is filled at, or INT_MIN. A line through it (x, y or a
@@ -160,26 +243,27 @@ bool dropBelow(const ColumnRuns& raw, int x, int y, int z, const HoleRule& rule)
 // wall near its rim makes a bridge along one line only. The shortest bridge gives the height.
 // A trench's rims are walls, so no trench is bridged, however it falls on the voxels (at
 // 0.1 m a 0.3 m trench can leave a single empty column).
-int holeFill(const ColumnRuns& in, const ColumnRuns& raw, int x, int y, const HoleRule& rule) {
+int holeFill(const ColumnRuns& in, const ColumnRuns& raw, const Around& at, const HoleRule& rule) {
   const int max_cells = rule.max_cells;
+  const ColumnRuns::Span here = at.runs(in, 0, 0);
   static constexpr int kLines[4][2] = {{1, 0}, {0, 1}, {1, 1}, {1, -1}};
   int best = std::numeric_limits<int>::min(), best_span = max_cells + 1, lines = 0;
   for (const auto& d : kLines) {
     int line_span = max_cells + 1, line_height = 0;
     for (int a = 1; a <= max_cells && a < line_span; ++a) {
-      for (const Run& p : in.runs(x + a * d[0], y + a * d[1])) {
+      for (const Run& p : at.runs(in, a * d[0], a * d[1])) {
         const int tp = p.second;
-        if (anyCellIn(in, x, y, tp - 1, tp + 1)) continue;  // no hole at this level
-        if (dropBelow(raw, x + a * d[0], y + a * d[1], tp, rule)) continue;
+        if (anyCellIn(here, tp - 1, tp + 1)) continue;  // no hole at this level
+        if (dropBelow(at.runs(raw, a * d[0], a * d[1]), tp, rule)) continue;
         for (int b = 1; a + b - 1 <= max_cells && a + b - 1 < line_span; ++b) {
           bool found = false;
-          for (const Run& q : in.runs(x - b * d[0], y - b * d[1])) {
+          for (const Run& q : at.runs(in, -b * d[0], -b * d[1])) {
             const int tq = q.second;
             if (std::abs(tq - tp) > 1) continue;
-            if (dropBelow(raw, x - b * d[0], y - b * d[1], tq, rule)) continue;
+            if (dropBelow(at.runs(raw, -b * d[0], -b * d[1]), tq, rule)) continue;
             const int h =
                 static_cast<int>(std::lround(tp + static_cast<double>(tq - tp) * a / (a + b)));
-            if (anyCellIn(in, x, y, h - 1, h + 1) || dropBelow(raw, x, y, h, rule)) continue;
+            if (anyCellIn(here, h - 1, h + 1) || dropBelow(at.runs(raw, 0, 0), h, rule)) continue;
             line_height = h;
             line_span = a + b - 1;
             found = true;
@@ -196,48 +280,58 @@ int holeFill(const ColumnRuns& in, const ColumnRuns& raw, int x, int y, const Ho
   return lines >= 2 ? best : std::numeric_limits<int>::min();
 }
 
-// Fills every hole of `in` (holeFill(), decided on `in` as it is) solid depth_cells down,
-// looking only at the columns flagged in `active` (grid order; empty: all of them). Flags in
-// `next` the columns a fill here can make bridgeable (within max_cells of one).
-ColumnRuns fillHoles(const ColumnRuns& in, const ColumnRuns& raw, const HoleRule& rule,
-                     int depth_cells, const std::vector<char>& active, std::vector<char>* next,
-                     ConditioningReport* report) {
-  RunsBuilder out(in);
+// Fills every hole of `map` (holeFill(), decided on the map as it is) solid depth_cells
+// down, looking only at the columns flagged in `active` (grid order; empty: all of them).
+// Flags in `next` the columns a fill here can make bridgeable (within max_cells of one), and
+// in `filled` (kept flags) the columns it filled. False when it filled none.
+bool fillHoles(ColumnRuns* map, const ColumnRuns& raw, const HoleRule& rule, int depth_cells,
+               const std::vector<char>& active, std::vector<char>* next, std::vector<char>* filled,
+               ConditioningReport* report) {
+  const ColumnRuns& in = *map;
   const int nx = in.sizeX(), ny = in.sizeY(), k = rule.max_cells;
   next->assign(static_cast<std::size_t>(nx) * ny, 0);
-  std::size_t i = 0;
-  for (int x = in.x0(); x < in.x0() + nx; ++x) {
-    for (int y = in.y0(); y < in.y0() + ny; ++y, ++i) {
-      const int h = active.empty() || active[i] ? holeFill(in, raw, x, y, rule)
-                                                : std::numeric_limits<int>::min();
-      if (h != std::numeric_limits<int>::min()) {
-        const int cx = x - in.x0(), cy = y - in.y0();
-        for (int u = std::max(0, cx - k); u <= std::min(nx - 1, cx + k); ++u) {
-          for (int v = std::max(0, cy - k); v <= std::min(ny - 1, cy + k); ++v)
-            (*next)[static_cast<std::size_t>(u) * ny + v] = 1;
-        }
-      }
-      const ColumnRuns::Span runs = in.runs(x, y);
-      int below_top = std::numeric_limits<int>::min();
-      bool done = h == std::numeric_limits<int>::min();  // no fill, or the fill added
-      for (const Run& r : runs) {
-        if (!done && r.first > h) {  // the fill goes below this run
-          addSolid(h, h, below_top, depth_cells, &out);
-          below_top = h;
-          done = true;
-          ++report->filled;
-        }
-        out.addRange(std::max(r.first, below_top + 1), r.second);
-        below_top = std::max(below_top, r.second);
-      }
-      if (!done) {
-        addSolid(h, h, below_top, depth_cells, &out);
-        ++report->filled;
-      }
-      out.endColumn();
+  const std::size_t size = static_cast<std::size_t>(nx) * ny;
+  std::vector<std::pair<std::size_t, int>> fills;  // column index and height, ascending
+  for (std::size_t i = 0; i < size; ++i) {
+    if (!active.empty()) {  // to the next flagged column
+      i = static_cast<std::size_t>(std::find(active.begin() + i, active.end(), 1) - active.begin());
+      if (i == size) break;
+    }
+    const int cx = static_cast<int>(i / ny), cy = static_cast<int>(i % ny);
+    const int h = holeFill(in, raw, Around(in, in.x0() + cx, in.y0() + cy, k), rule);
+    if (h == std::numeric_limits<int>::min()) continue;
+    fills.emplace_back(i, h);
+    (*filled)[i] = 1;
+    for (int u = std::max(0, cx - k); u <= std::min(nx - 1, cx + k); ++u) {
+      for (int v = std::max(0, cy - k); v <= std::min(ny - 1, cy + k); ++v)
+        (*next)[static_cast<std::size_t>(u) * ny + v] = 1;
     }
   }
-  return out.finish();
+  if (fills.empty()) return false;
+  RunsBuilder out(in);
+  std::size_t copy_from = 0;
+  for (const auto& [i, h] : fills) {
+    out.copyColumns(in, copy_from, i);
+    copy_from = i + 1;
+    const ColumnRuns::Span runs = in.runsAt(i);
+    int below_top = std::numeric_limits<int>::min();
+    bool done = false;  // the fill added
+    for (const Run& r : runs) {
+      if (!done && r.first > h) {  // the fill goes below this run
+        addSolid(h, h, below_top, depth_cells, &out);
+        below_top = h;
+        done = true;
+      }
+      out.addRange(std::max(r.first, below_top + 1), r.second);
+      below_top = std::max(below_top, r.second);
+    }
+    if (!done) addSolid(h, h, below_top, depth_cells, &out);
+    out.endColumn();
+  }
+  out.copyColumns(in, copy_from, size);
+  report->filled += fills.size();
+  *map = out.finish();
+  return true;
 }
 
 // Appends to add/remove the cells of column (x, y) that `after` has and `before` has not, and
@@ -282,8 +376,9 @@ ConditioningReport conditionMap(octomap::OcTree& tree, const ConditioningSetting
   const ColumnRuns columns(tree);
   const double res = tree.getResolution();
   const int depth_cells = static_cast<int>(std::ceil(settings.solid_depth / res - 1e-9));
-  ColumnRuns result =
-      cleanTops(columns, settings.drop_isolated, settings.smooth_tops, depth_cells, &report);
+  std::vector<char> changed;  // columns whose tops changed since the last median pass
+  ColumnRuns result = cleanTops(columns, settings.drop_isolated, settings.smooth_tops, depth_cells,
+                                {}, &changed, &report);
   // Each pass fills what the last one made bridgeable, so a patch is filled from its rim in;
   // a trench wider than the max hole gives no bridge in any pass.
   HoleRule rule;
@@ -292,16 +387,20 @@ ConditioningReport conditionMap(octomap::OcTree& tree, const ConditioningSetting
   rule.rim_to = static_cast<int>(std::ceil(kRimDepth / res - 1e-9));
   std::vector<char> active, next;  // empty: every column
   for (int pass = 0; rule.max_cells > 0 && pass < kMaxHolePasses; ++pass) {
-    const std::size_t filled = report.filled;
-    result = fillHoles(result, columns, rule, depth_cells, active, &next, &report);
-    if (report.filled == filled) break;
+    if (!fillHoles(&result, columns, rule, depth_cells, active, &next, &changed, &report)) break;
     active.swap(next);
   }
   // Again on the filled map, whose holes no longer starve the median of neighbours: a top
   // left one cell off its floor by a cluster of such tops is outvoted once the cluster's
-  // edge has moved.
-  for (int pass = 1; settings.smooth_tops && pass < settings.median_passes; ++pass)
-    result = cleanTops(result, /*drop_isolated=*/false, true, depth_cells, &report);
+  // edge has moved. A pass gives the last pass's answer wherever the tops around a column
+  // are unchanged, so it evaluates only the columns next to a change.
+  for (int pass = 1; settings.smooth_tops && pass < settings.median_passes; ++pass) {
+    const std::vector<char> evaluate = settings.incremental_median
+                                           ? columnsToEvaluate(result, changed, depth_cells)
+                                           : std::vector<char>{};  // every column
+    result =
+        cleanTops(result, /*drop_isolated=*/false, true, depth_cells, evaluate, &changed, &report);
+  }
   report.cells_before = columns.numCells();
   report.cells_after = result.numCells();
 
@@ -314,7 +413,7 @@ ConditioningReport conditionMap(octomap::OcTree& tree, const ConditioningSetting
   }
   if (add.empty() && remove.empty()) return report;  // unchanged, values and all
   if (columns.onlyFullyOccupied()) {
-    editCells(tree, add, remove);
+    editCells(tree, add, remove, columns.pruned());
     return report;
   }
   std::vector<octomap::OcTreeKey> cells;
@@ -330,7 +429,7 @@ ConditioningReport conditionMap(octomap::OcTree& tree, const ConditioningSetting
     }
   }
   tree.clear();
-  editCells(tree, cells, {});
+  editCells(tree, cells, {}, /*pruned=*/true);  // from the empty tree
   return report;
 }
 

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <fstream>
 #include <random>
 #include <set>
 #include <sstream>
@@ -70,10 +71,47 @@ TEST(OctreeEdit, AddingAndRemovingCellsGivesTheTreeBuiltFromScratch) {
       const Cell c{coord(rng), coord(rng), coord(rng)};
       if (cells.count(c) == 0) add.push_back(keyOf(c)), expected.insert(c);
     }
+    EXPECT_TRUE(ColumnRuns(*tree).pruned());
+    octomap::OcTree local(*tree);  // edited paths only: the tree is pruned
     editCells(*tree, add, remove);
-    EXPECT_EQ(bytes(*tree), bytes(*treeOf(expected)));
+    editCells(local, add, remove, /*pruned=*/true);
+    const std::string scratch = bytes(*treeOf(expected));
+    EXPECT_EQ(bytes(*tree), scratch);
+    EXPECT_EQ(bytes(local), scratch);
     EXPECT_EQ(ColumnRuns(*tree).numCells(), expected.size());
+    EXPECT_TRUE(ColumnRuns(local).pruned());
   }
+}
+
+// pruned() is what lets editCells() settle only the edited paths: false for a tree OctoMap's
+// prune() or updateInnerOccupancy() would change.
+TEST(ColumnRuns, PrunedSaysWhetherOctoMapWouldChangeTheTree) {
+  std::set<Cell> cells;  // a slab two cells thick: leaves of 2 x 2 x 2 cells, and one cell
+  for (int x = 32760; x < 32768; ++x)
+    for (int y = 32760; y < 32768; ++y)
+      for (int z = 32760; z < 32762; ++z)
+        cells.insert({x, y, z});
+  cells.insert({32770, 32770, 32770});
+  const auto tree = treeOf(cells);
+  EXPECT_TRUE(ColumnRuns(*tree).pruned());
+
+  // A slab leaf split into eight equal ones (the first leaf down child 0): prune() would
+  // merge them.
+  octomap::OcTree expanded(*tree);
+  octomap::OcTreeNode* node = expanded.getRoot();
+  while (expanded.nodeHasChildren(node)) {
+    unsigned c = 0;
+    while (!expanded.nodeChildExists(node, c))
+      ++c;
+    node = expanded.getNodeChild(node, c);
+  }
+  expanded.expandNode(node);
+  EXPECT_FALSE(ColumnRuns(expanded).pruned());
+  EXPECT_EQ(ColumnRuns(expanded).numCells(), cells.size());
+
+  octomap::OcTree stale(*tree);  // an inner node below its children's maximum
+  stale.getRoot()->setLogOdds(0.0F);
+  EXPECT_FALSE(ColumnRuns(stale).pruned());
 }
 
 TEST(OctreeEdit, RemovingEveryCellEmptiesTheTree) {
@@ -141,6 +179,45 @@ TEST(MapConditioning, EditedInPlaceEqualsRebuilt) {
       EXPECT_FALSE(ColumnRuns(*other).onlyFullyOccupied());
       conditionMap(*other, {});
       EXPECT_EQ(bytes(*other), bytes(edited));
+    }
+  }
+}
+
+// The median passes after the first evaluate only the columns next to a change: on noisy
+// scans (sigma up to 20 mm across voxel boundaries, dropout, strays, occlusion, sparse points,
+// the real scan) they give exactly the cells, and the counts, of passes over every column.
+TEST(MapConditioning, IncrementalMedianPassesEqualFullPasses) {
+  std::vector<std::pair<std::string, double>> maps = {
+      {"scan:noise=0.02,dz=0.02,seed=11:builtin:flat", 0.05},
+      {"scan:noise=0.02,dz=0.02,occlusion=1,stray=0.02,seed=5:builtin:rubble", 0.05},
+      {"scan:noise=0.01,dropout=0.1,stray=0.01,seed=3:builtin:stairs", 0.05},
+      {"scan:spacing=0.07,noise=0.005,dropout=0.3,seed=7:builtin:rescue", 0.05},
+      {"scan:noise=0.02,dropout=0.2,stray=0.02,seed=9:builtin:two_level", 0.1},
+      {"scan:spacing=0.04,noise=0.01,dropout=0.2,seed=5:builtin:gap:w=0.3", 0.1}};
+  const std::string real_scan = std::string(TP_SHARED_DATA_DIR) + "/tvs_scan_0000_ds0.1.pcd";
+  if (std::ifstream(real_scan).good()) maps.emplace_back(real_scan, 0.1);
+  for (const auto& [spec, res] : maps) {
+    SCOPED_TRACE(spec);
+    const auto raw = scan(spec, res);
+    octomap::OcTree incremental(*raw), full(*raw);
+    ConditioningSettings reference;
+    reference.incremental_median = false;
+    const ConditioningReport a = conditionMap(incremental, {});
+    const ConditioningReport b = conditionMap(full, reference);
+    EXPECT_GT(a.moved, 0u);
+    EXPECT_EQ(a.moved, b.moved);
+    EXPECT_EQ(a.dropped, b.dropped);
+    EXPECT_EQ(a.filled, b.filled);
+    EXPECT_EQ(a.cells_after, b.cells_after);
+    EXPECT_EQ(bytes(incremental), bytes(full));
+    for (const auto& [passes, depth] : {std::pair{2, 0.2}, {5, 0.2}, {3, 0.0}, {3, 0.4}}) {
+      ConditioningSettings s, r = reference;
+      s.median_passes = r.median_passes = passes;
+      s.solid_depth = r.solid_depth = depth;
+      octomap::OcTree t1(*raw), t2(*raw);
+      conditionMap(t1, s);
+      conditionMap(t2, r);
+      EXPECT_EQ(bytes(t1), bytes(t2)) << passes << " passes, solid depth " << depth;
     }
   }
 }
