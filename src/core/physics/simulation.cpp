@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <sstream>
 
 #include "tracked_planner/common/status.h"
@@ -24,9 +25,49 @@ constexpr double kMaxStartLift = 0.2;
 constexpr double kStartLiftStep = 0.01;
 // Deeper penetration (m) than this of a robot geom makes a start pose "inside the terrain".
 constexpr double kMaxStartPenetration = 0.02;
+// Steepest fitted plane (rad) a start pose is tilted to when the level pose does not fit.
+constexpr double kMaxStartTilt = 50.0 * M_PI / 180.0;
 
 [[noreturn]] void invalidStart(const std::string& what) {
   throw Error(Status::kInvalidStart, what);
+}
+
+// The plane z = c + g.x (px - x) + g.y (py - y), as (c, g.x, g.y), fitted by least squares to
+// the terrain tops (an occupied voxel with a free one above) under the rectangle
+// [u0, u1] x [v0, v1] of the robot frame at (x, y, yaw), within `reach` of ground_z vertically.
+std::optional<Eigen::Vector3d> footprintPlane(const OctreeTerrain& terrain, double x, double y,
+                                              double ground_z, double yaw, double u0, double u1,
+                                              double v0, double v1, double reach) {
+  const double res = terrain.tree().getResolution();
+  const double c = std::cos(yaw), s = std::sin(yaw);
+  Eigen::Matrix3d ata = Eigen::Matrix3d::Zero();
+  Eigen::Vector3d atb = Eigen::Vector3d::Zero();
+  int count = 0;
+  const int nu = std::max(1, static_cast<int>(std::ceil((u1 - u0) / res)));
+  const int nv = std::max(1, static_cast<int>(std::ceil((v1 - v0) / res)));
+  for (int i = 0; i <= nu; ++i) {
+    for (int j = 0; j <= nv; ++j) {
+      const double u = u0 + (u1 - u0) * i / nu, v = v0 + (v1 - v0) * j / nv;
+      const double dx = c * u - s * v, dy = s * u + c * v;
+      bool free_above = !terrain.occupied({x + dx, y + dy, ground_z + reach + res});
+      for (double z = ground_z + reach; z >= ground_z - reach; z -= res) {
+        const bool occ = terrain.occupied({x + dx, y + dy, z});
+        if (occ && free_above) {
+          const double top = res * std::floor(z / res) + res;  // the voxel's top face
+          const Eigen::Vector3d a(1.0, dx, dy);
+          ata += a * a.transpose();
+          atb += a * top;
+          ++count;
+          break;
+        }
+        free_above = !occ;
+      }
+    }
+  }
+  if (count < 6) return std::nullopt;
+  const Eigen::Vector3d sol = ata.ldlt().solve(atb);
+  if (!sol.allFinite()) return std::nullopt;
+  return sol;
 }
 
 }  // namespace
@@ -115,19 +156,56 @@ void Simulation::placeRobot(double x, double y, double ground_z, double yaw) {
   // A level pose that penetrates (terrain higher than the placed height under the footprint:
   // a step's edge, a bump of a scan) is raised until it does not and the robot drops from there
   // while settling, as a robot put down there would come to rest.
-  double lift = 0.0;
-  for (;;) {
-    // A few millimetres of clearance so a correct start does not begin in penetration.
-    base.translation() = Eigen::Vector3d(x, y, ground_z + vehicle_.groundOffset() + 0.005 + lift);
-    setBaseline(base);
-    if (deepest() <= kMaxStartPenetration) break;
-    if (lift + kStartLiftStep > kMaxStartLift + 1e-9) {
-      std::ostringstream msg;
-      msg << "start pose (" << x << ", " << y << ", " << ground_z
-          << ") puts the robot inside the terrain";
-      invalidStart(msg.str());
+  const auto lifted = [&](const Eigen::Vector3d& contact, const Eigen::Matrix3d& rotation,
+                          bool tilted) {
+    base.linear() = rotation;
+    // A level pose sums its height as it always did (exactly UnitZ): the same start to the bit.
+    const Eigen::Vector3d up = tilted ? Eigen::Vector3d(rotation.col(2)) : Eigen::Vector3d::UnitZ();
+    for (double lift = 0.0; lift <= kMaxStartLift + 1e-9; lift += kStartLiftStep) {
+      // A few millimetres of clearance so a correct start does not begin in penetration.
+      base.translation() =
+          Eigen::Vector3d(contact.x() + up.x() * (vehicle_.groundOffset() + 0.005),
+                          contact.y() + up.y() * (vehicle_.groundOffset() + 0.005),
+                          contact.z() + up.z() * vehicle_.groundOffset() + up.z() * 0.005 + lift);
+      setBaseline(base);
+      if (deepest() <= kMaxStartPenetration) return true;
     }
-    lift += kStartLiftStep;
+    return false;
+  };
+  const Eigen::Matrix3d level = base.linear();
+  bool placed = lifted(Eigen::Vector3d(x, y, ground_z), level, false);
+  if (!placed) {
+    // Ground rising more than the lift under the footprint (a slope of a heap, a bump): the
+    // pose of a plane fitted to the tops under the footprint, as a robot resting there takes.
+    Eigen::AlignedBox3d extent;
+    base.linear() = Eigen::Matrix3d::Identity();
+    base.translation() = Eigen::Vector3d(x, y, ground_z + vehicle_.groundOffset());
+    setBaseline(base);
+    for (dGeomID g : vehicle_model_->geoms()) {
+      dReal aabb[6];
+      dGeomGetAABB(g, aabb);
+      extent.extend(Eigen::Vector3d(aabb[0] - x, aabb[2] - y, 0.0));
+      extent.extend(Eigen::Vector3d(aabb[1] - x, aabb[3] - y, 0.0));
+    }
+    const double reach = std::max(extent.max().x(), -extent.min().x());
+    if (const auto plane =
+            footprintPlane(*terrain_, x, y, ground_z, yaw, extent.min().x(), extent.max().x(),
+                           extent.min().y(), extent.max().y(), reach)) {
+      const Eigen::Vector3d normal = Eigen::Vector3d(-plane->y(), -plane->z(), 1.0).normalized();
+      const Eigen::Matrix3d tilt =
+          Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), normal).toRotationMatrix();
+      // The plane passes within the level pose's lift of the given contact, so a start under
+      // the ground or inside a step stays invalid.
+      placed = normal.z() > std::cos(kMaxStartTilt) &&
+               std::abs(plane->x() - ground_z) <= kMaxStartLift &&
+               lifted(Eigen::Vector3d(x, y, plane->x()), tilt * level, true);
+    }
+  }
+  if (!placed) {
+    std::ostringstream msg;
+    msg << "start pose (" << x << ", " << y << ", " << ground_z
+        << ") puts the robot inside the terrain";
+    invalidStart(msg.str());
   }
   vehicle_model_->setTrackSpeeds(0.0, 0.0);
   vehicle_model_->setSetpoints(0.0, 0.0);
