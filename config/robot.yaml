@@ -32,9 +32,12 @@ flippers:
   default_rear: 0.3          # rear pair's target until commanded (rad)
 
 # What the terrain graph plans with (mirrors RobotLimits). Footprint and clearance come from
-# the URDF with the flippers at their default posture (1.20 x 0.62 m, 0.32 m high); set
-# footprint_length, footprint_width or min_clearance here only to override them. The rest is
-# what the robot can do, from its surface-model climbs (test/unit/physics/flipper_climbing_test):
+# the URDF with the flippers at their default posture (1.20 x 0.62 m, 0.32 m high), and so do
+# the chassis underside (underbody_clearance 0.104 m above the grouser tips, underbody_radius
+# 0.269 m); set footprint_length, footprint_width, min_clearance, underbody_clearance or
+# underbody_radius here only to override them (underbody_clearance 0: no underbody check).
+# The rest is what the robot can do, from its surface-model climbs
+# (test/unit/physics/flipper_climbing_test):
 limits:
   max_step: 0.25             # climbs a 0.25 m step head-on, not a 0.5 m one
   max_slope_deg: 40.0        # ramp 30 deg yes, 45 no; the 31 deg flight's fitted tilt reaches 36

@@ -29,6 +29,7 @@ limits:
   min_clearance: 0.5         # free height the body needs above the contact surface
   footprint_length: 0.6
   footprint_width: 0.5       # half of it is the hard obstacle inflation
+  underbody_clearance: 0.0   # no underbody check: the graph's limits as tuned
 
 world:
   step: 0.01                 # fixed step (s)

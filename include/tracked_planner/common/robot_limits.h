@@ -23,6 +23,12 @@ struct RobotLimits {
   double footprint_length = 0.6;
   /// @brief Footprint width (across the tracks); half of it is the hard obstacle inflation.
   double footprint_width = 0.5;
+  /// @brief Height of the chassis' underside above the grouser tips: terrain standing higher
+  /// (and higher than half of max_step) above the robot-size plane under the chassis would
+  /// carry the robot on its belly. 0: no underbody check.
+  double underbody_clearance = 0.0;
+  /// @brief Horizontal radius of the chassis' underside around the centre (half its diagonal).
+  double underbody_radius = 0.0;
 };
 
 /// @brief Throws Error(kInvalidInput) "<origin>: limits.<key> ..." naming the first bad value

@@ -29,6 +29,10 @@ struct TraversabilitySettings {
   double footprint_length = RobotLimits{}.footprint_length;
   /// @brief Footprint width (across the tracks); half of it is the hard obstacle inflation.
   double footprint_width = RobotLimits{}.footprint_width;
+  /// @brief Chassis underside above the grouser tips; 0: no underbody check (see RobotLimits).
+  double underbody_clearance = RobotLimits{}.underbody_clearance;
+  /// @brief Horizontal radius of the chassis underside around the centre.
+  double underbody_radius = RobotLimits{}.underbody_radius;
 
   /// @brief Fraction of the columns within half the footprint width that must hold surface
   /// near the local plane (within max_step) for the robot to stand; rejects pole and wall tops.

@@ -30,12 +30,17 @@ void validate(const RobotLimits& l, const char* origin) {
   checkRange(origin, "min_clearance", l.min_clearance, 0.01, 10.0);
   checkRange(origin, "footprint_length", l.footprint_length, 0.01, 20.0);
   checkRange(origin, "footprint_width", l.footprint_width, 0.01, 20.0);
+  checkRange(origin, "underbody_clearance", l.underbody_clearance, 0.0, 10.0);
+  checkRange(origin, "underbody_radius", l.underbody_radius, 0.0, 10.0);
   if (l.max_stairs_slope_deg > l.max_slope_deg) {
     fail(origin, "limits.max_stairs_slope_deg must not exceed limits.max_slope_deg");
   }
   // Two floors in one column are at least min_clearance apart; a larger step would let an
   // edge jump between floors.
   if (l.max_step >= l.min_clearance) fail(origin, "limits.max_step must be below min_clearance");
+  if (l.underbody_clearance >= l.min_clearance) {
+    fail(origin, "limits.underbody_clearance must be below min_clearance");
+  }
   if (l.footprint_width > l.footprint_length) {
     fail(origin,
          "limits.footprint_width must not exceed footprint_length (width is across the tracks)");

@@ -117,7 +117,8 @@ const YamlFields<FlipperDrive>& flipperFields() {
 // `limits:` as written: the geometric ones only when given (they override the URDF's).
 struct LimitsYaml {
   RobotLimits capabilities;
-  std::optional<double> footprint_length, footprint_width, min_clearance;
+  std::optional<double> footprint_length, footprint_width, min_clearance, underbody_clearance,
+      underbody_radius;
 };
 
 const YamlFields<LimitsYaml>& limitsFields() {
@@ -133,6 +134,10 @@ const YamlFields<LimitsYaml>& limitsFields() {
           [](const YAML::Node& v, L& l) { l.footprint_length = v.as<double>(); });
     f.add("footprint_width", [](const YAML::Node& v, L& l) { l.footprint_width = v.as<double>(); });
     f.add("min_clearance", [](const YAML::Node& v, L& l) { l.min_clearance = v.as<double>(); });
+    f.add("underbody_clearance",
+          [](const YAML::Node& v, L& l) { l.underbody_clearance = v.as<double>(); });
+    f.add("underbody_radius",
+          [](const YAML::Node& v, L& l) { l.underbody_radius = v.as<double>(); });
     return f;
   }();
   return table;
@@ -359,6 +364,8 @@ RobotLimits geometryLimits(const VehicleParams& v, RobotLimits capabilities) {
   capabilities.footprint_length = x_max - x_min;
   capabilities.footprint_width = 2.0 * y_max;
   capabilities.min_clearance = z_max + v.groundOffset();
+  capabilities.underbody_clearance = v.chassis_z - 0.5 * v.chassis_height + v.groundOffset();
+  capabilities.underbody_radius = 0.5 * std::hypot(v.chassis_length, v.chassis_width);
   return capabilities;
 }
 
@@ -377,6 +384,10 @@ RobotConfig loadRobotConfig(const std::string& yaml_path, const std::string& urd
   if (file.limits.footprint_length) cfg.limits.footprint_length = *file.limits.footprint_length;
   if (file.limits.footprint_width) cfg.limits.footprint_width = *file.limits.footprint_width;
   if (file.limits.min_clearance) cfg.limits.min_clearance = *file.limits.min_clearance;
+  if (file.limits.underbody_clearance) {
+    cfg.limits.underbody_clearance = *file.limits.underbody_clearance;
+  }
+  if (file.limits.underbody_radius) cfg.limits.underbody_radius = *file.limits.underbody_radius;
   validate(cfg.limits, yaml_path.c_str());
   return cfg;
 }

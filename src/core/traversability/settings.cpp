@@ -50,8 +50,9 @@ const YamlFields<TraversabilitySettings>& fields() {
 void rejectRobotLimits(const YAML::Node& node, const std::string& section,
                        const std::string& origin) {
   if (!node.IsMap()) return;  // the table reports it
-  for (const char* key : {"max_slope_deg", "max_stairs_slope_deg", "max_step", "min_clearance",
-                          "footprint_length", "footprint_width"}) {
+  for (const char* key :
+       {"max_slope_deg", "max_stairs_slope_deg", "max_step", "min_clearance", "footprint_length",
+        "footprint_width", "underbody_clearance", "underbody_radius"}) {
     if (node[key]) {
       throw Error(Status::kInvalidInput, origin + ": " + qualifiedKey(section, key) +
                                              " is a robot limit: set limits." + key +
@@ -94,6 +95,8 @@ TraversabilitySettings withRobotLimits(TraversabilitySettings s, const RobotLimi
   s.min_clearance = limits.min_clearance;
   s.footprint_length = limits.footprint_length;
   s.footprint_width = limits.footprint_width;
+  s.underbody_clearance = limits.underbody_clearance;
+  s.underbody_radius = limits.underbody_radius;
   validate(s);
   return s;
 }
@@ -106,6 +109,8 @@ RobotLimits robotLimits(const TraversabilitySettings& s) {
   l.min_clearance = s.min_clearance;
   l.footprint_length = s.footprint_length;
   l.footprint_width = s.footprint_width;
+  l.underbody_clearance = s.underbody_clearance;
+  l.underbody_radius = s.underbody_radius;
   return l;
 }
 

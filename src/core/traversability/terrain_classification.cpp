@@ -4,11 +4,53 @@
 #include <cmath>
 #include <limits>
 
+#include <Eigen/Dense>
+
 #include "tracked_planner/traversability/column_offsets.h"
 
 namespace tracked_planner::traversability {
 
 namespace {
+
+// Highest surface point under the chassis disc above the robot-size plane: the plane fitted
+// (least squares, z = c + a dx + b dy) to the surface points on this level within
+// `plane_offsets`, the heights taken over `chassis_offsets`. Points on the level lie within
+// `band` of the local plane (gx, gy through z).
+double underbodyBump(const Surface& surface, const OccupancyColumns& columns, int cx, int cy,
+                     double z, double gx, double gy, double band,
+                     const std::vector<ColumnOffset>& plane_offsets,
+                     const std::vector<ColumnOffset>& chassis_offsets) {
+  const double res = columns.resolution();
+  Eigen::Matrix3d ata = Eigen::Matrix3d::Zero();
+  Eigen::Vector3d atb = Eigen::Vector3d::Zero();
+  int count = 0;
+  const auto visit = [&](const std::vector<ColumnOffset>& offsets, auto&& f) {
+    for (const auto& o : offsets) {
+      if (!columns.contains(cx + o.dx, cy + o.dy)) continue;
+      const size_t col = columns.index(cx + o.dx, cy + o.dy);
+      const double dx = o.dx * res, dy = o.dy * res;
+      const double plane = z + gx * dx + gy * dy;
+      for (uint32_t j = surface.column_begin[col]; j < surface.column_begin[col + 1]; ++j) {
+        const double zj = surface.points[j].z();
+        if (std::abs(zj - plane) <= band) f(dx, dy, zj - z);
+      }
+    }
+  };
+  visit(plane_offsets, [&](double dx, double dy, double h) {
+    const Eigen::Vector3d a(1.0, dx, dy);
+    ata += a * a.transpose();
+    atb += a * h;
+    ++count;
+  });
+  if (count < 6) return 0.0;
+  const Eigen::Vector3d p = ata.ldlt().solve(atb);
+  if (!p.allFinite()) return 0.0;
+  double bump = -std::numeric_limits<double>::infinity();
+  visit(chassis_offsets, [&](double dx, double dy, double h) {
+    bump = std::max(bump, h - (p.x() + p.y() * dx + p.z() * dy));
+  });
+  return bump;
+}
 
 // Sliding-window maximum over one line of `n` values with stride `step` (monotonic deque).
 void maxFilterLine(const float* in, float* out, int n, size_t step, int half) {
@@ -129,6 +171,17 @@ TerrainAttributes classifyTerrain(const Surface& surface, const SurfaceNormals& 
   const double step_edge = std::max(settings.step_edge_height, 1.5 * res);
   const double quantisation = res / std::sqrt(12.0);
   const double clearance_span = settings.preferred_clearance - settings.min_clearance;
+  // Underbody: the robot-size plane over half the footprint length, sampled like the support;
+  // a straddled climbable step stands half its height above that plane, hence max_step / 2.
+  const bool underbody = settings.underbody_clearance > 0.0 && settings.underbody_radius > 0.0;
+  const double underbody_limit = std::max(settings.underbody_clearance, 0.5 * settings.max_step);
+  const auto chassis_offsets =
+      underbody ? columnOffsetsWithin(settings.underbody_radius, res) : no_offsets;
+  std::vector<ColumnOffset> body_plane_offsets;
+  for (const auto& o :
+       underbody ? columnOffsetsWithin(0.5 * settings.footprint_length, res) : no_offsets) {
+    if (o.dx % stride == 0 && o.dy % stride == 0) body_plane_offsets.push_back(o);
+  }
 
   TerrainAttributes a;
   a.classes.assign(n, TerrainClass::kObstacle);
@@ -203,6 +256,10 @@ TerrainAttributes classifyTerrain(const Surface& surface, const SurfaceNormals& 
 
     if (slope > settings.max_slope_deg || obstacle <= r_hard + 1e-9 || !supported_enough) {
       continue;  // obstacle
+    }
+    if (underbody && underbodyBump(surface, columns, cx, cy, z, gx, gy, settings.min_clearance,
+                                   body_plane_offsets, chassis_offsets) > underbody_limit + kEps) {
+      continue;  // obstacle: the chassis would rest on a bump between the tracks
     }
     if (step > step_edge) {
       a.classes[i] = TerrainClass::kStepEdge;

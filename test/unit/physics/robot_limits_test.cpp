@@ -22,6 +22,10 @@ TEST(RobotLimits, DefaultRobotDerivesItsGeometryFromTheUrdf) {
   EXPECT_NEAR(l.footprint_length, 1.2011, 1e-3);
   EXPECT_NEAR(l.footprint_width, 0.62, 1e-9);
   EXPECT_NEAR(l.min_clearance, 0.3199, 1e-3);
+  // The chassis box (0.46 x 0.28 m) reaches 0.02 m below base_link: its underside is 0.104 m
+  // above the grouser tips, its corners 0.269 m from the centre.
+  EXPECT_NEAR(l.underbody_clearance, 0.104, 1e-3);
+  EXPECT_NEAR(l.underbody_radius, 0.2693, 1e-3);
   // What it climbs in flipper_climbing_test.cpp.
   EXPECT_EQ(l.max_step, 0.25);
   EXPECT_EQ(l.max_slope_deg, 40.0);
@@ -37,6 +41,8 @@ TEST(RobotLimits, FlipperlessRobotKeepsTheGraphsLimits) {
   EXPECT_EQ(l.max_step, d.max_step);
   EXPECT_EQ(l.max_slope_deg, d.max_slope_deg);
   EXPECT_EQ(l.max_stairs_slope_deg, d.max_stairs_slope_deg);
+  EXPECT_EQ(l.underbody_clearance, 0.0);  // its YAML switches the underbody check off
+  EXPECT_EQ(d.underbody_clearance, 0.0);
   EXPECT_EQ(d.footprint_length, 0.6);
   EXPECT_EQ(d.max_step, 0.2);
   // Its own geometry (0.73 x 0.58 m, 0.39 m high) differs: the YAML overrides it.
@@ -56,8 +62,10 @@ TEST(RobotLimits, YamlOverridesGeometryAndIsValidated) {
   const RobotLimits l = load("  max_step: 0.1\n  footprint_length: 1.5\n");
   EXPECT_EQ(l.max_step, 0.1);
   EXPECT_EQ(l.footprint_length, 1.5);
-  EXPECT_NEAR(l.footprint_width, 0.62, 1e-9);   // still the URDF's
-  for (const char* bad : {"  max_step: 0.5\n",  // not below the 0.32 m clearance
+  EXPECT_NEAR(l.footprint_width, 0.62, 1e-9);  // still the URDF's
+  EXPECT_EQ(load("  underbody_clearance: 0.0\n").underbody_clearance, 0.0);
+  for (const char* bad : {"  max_step: 0.5\n",             // not below the 0.32 m clearance
+                          "  underbody_clearance: 0.4\n",  // not below the clearance
                           "  max_slope_deg: 95\n", "  max_stairs_slope_deg: 50\n",
                           "  footprint_width: 2.0\n", "  max_stepp: 0.1\n", "  max_step: abc\n"}) {
     try {

@@ -115,25 +115,26 @@ World realScan() {
   return {"real scan", terrain::loadMap(kRealScan, options), {10.0, -5.0, -0.3}};
 }
 
-// Issue 15's acceptance, not met: 153 of 200 samples (76.5 %) on the real scan. The misses are
-// starts the level placement cannot make (12 %: terrain more than 0.2 m above the placed
-// height under the footprint, mostly on the slope of the heap at x 8-10, y 2-5), drives that
-// stall or roll on rough ground (8 %) and invalid starts (2.5 %); docs/findings.md.
+// Issue 15's acceptance, not met: 186 of these 200 samples (93.0 %) on the real scan (about
+// 15 s). The misses are starts beside vegetation and stray voxels that the graph's body band
+// ignores but the physics collides with (2.5 %), drives that touch the chassis (2.5 %) and
+// drives that stall or roll on rough ground (2 %); docs/findings.md. 200, not the 40 below:
+// 38 of those 40 would pass 95 % by the luck of the draw.
 TEST(GraphAgreement, DISABLED_RealScanAgreesAtLeast95Percent) {
   if (!std::ifstream(kRealScan).good()) GTEST_SKIP() << "real scan not present at " << kRealScan;
-  const AgreementReport r = runAgreement(realScan(), 40);
-  EXPECT_EQ(r.samples, 40u);
+  const AgreementReport r = runAgreement(realScan(), 200);
+  EXPECT_EQ(r.samples, 200u);
   EXPECT_GE(r.progressedFraction(), 0.95);
 }
 
-// The real scan's agreement as measured (31 of these 40; 30 since conditioning fills holes and
-// runs three median passes), so it does not get worse unnoticed.
+// The real scan's agreement as measured (38 of these 40 progressed, 39 placed, since the
+// underbody check and the tilted start; 30 and 37 before), so it does not get worse unnoticed.
 TEST(GraphAgreement, RealScanAgreementStaysAtItsMeasuredLevel) {
   if (!std::ifstream(kRealScan).good()) GTEST_SKIP() << "real scan not present at " << kRealScan;
   const AgreementReport r = runAgreement(realScan(), 40);
   EXPECT_EQ(r.samples, 40u);
-  EXPECT_GE(r.placedFraction(), 0.85);
-  EXPECT_GE(r.progressedFraction(), 0.75);
+  EXPECT_GE(r.placedFraction(), 0.975);
+  EXPECT_GE(r.progressedFraction(), 0.95);
 }
 
 }  // namespace

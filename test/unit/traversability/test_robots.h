@@ -16,6 +16,8 @@ inline RobotLimits flipperRobot() {
   l.footprint_length = 1.2011;
   l.footprint_width = 0.62;
   l.min_clearance = 0.3199;
+  l.underbody_clearance = 0.104;
+  l.underbody_radius = 0.2693;
   return l;
 }
 
