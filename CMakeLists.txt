@@ -83,7 +83,7 @@ endfunction()
 set(TP_MODULES "")
 tp_module(common yaml-cpp)
 tp_module(terrain tp_common ${OCTOMAP_LIBRARIES} ${PCL_COMMON_LIBRARIES} ${PCL_IO_LIBRARIES}
-          ${PCL_FILTERS_LIBRARIES})
+          ${PCL_FILTERS_LIBRARIES} ${PCL_KDTREE_LIBRARIES})
 tp_module(traversability tp_terrain ${PCL_FEATURES_LIBRARIES} ${PCL_KDTREE_LIBRARIES}
           ${PCL_SEARCH_LIBRARIES} yaml-cpp nanoflann::nanoflann)
 tp_module(physics tp_terrain PkgConfig::ODE yaml-cpp ${urdfdom_LIBRARIES})

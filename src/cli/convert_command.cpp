@@ -35,6 +35,7 @@ void runConvert(const ConvertArgs& args) {
   const auto t = parseNumbers(args.translate, 3, "--translate");
   options.translate = Eigen::Vector3d(t[0], t[1], t[2]);
   options.voxel_filter = args.voxel_filter;
+  options.warn = [](const std::string& message) { std::cerr << "warning: " << message << "\n"; };
   const auto tree = terrain::loadMap(args.in, options);
   if (terrain::lowerExtension(args.out) == ".pcd") {
     // The cloud itself, for scans to be voxelised or filtered elsewhere.

@@ -116,6 +116,7 @@ int runPlan(const PlanArgs& a) {
   terrain::MapLoadOptions options;
   options.resolution = a.resolution;
   options.condition = !a.raw;
+  options.warn = [](const std::string& message) { std::cerr << "warning: " << message << "\n"; };
   std::shared_ptr<octomap::OcTree> map;
   // Builtin worlds know their conventional start and goal, used when none is given.
   if (a.map.rfind("builtin:", 0) == 0) {

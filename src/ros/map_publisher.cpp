@@ -24,6 +24,9 @@ MapPublisher::MapPublisher(ros::NodeHandle nh, ros::NodeHandle pnh)
     } else {
       terrain::MapLoadOptions options;
       options.resolution = params_.resolution;
+      options.warn = [](const std::string& message) {
+        ROS_WARN("map_publisher: %s", message.c_str());
+      };
       tree = terrain::loadMap(params_.map, options);
     }
   } catch (const Error& e) {

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <functional>
 #include <memory>
 #include <string>
 
@@ -25,6 +26,10 @@ struct MapLoadOptions {
   bool condition = false;
   /// What conditioning does.
   ConditioningSettings conditioning;
+  /// Called with a one-line message when the source looks wrong for these options: a point
+  /// cloud whose points lie further apart than the voxels (median nearest-neighbour distance,
+  /// point_cloud_loader.h), which leaves holes between them. Unset: no warnings.
+  std::function<void(const std::string&)> warn;
 };
 
 /// @brief Loads a map from a file (.bt, .ot, .pcd, .ply, .stl), `builtin:NAME[:k=v,...]` or a

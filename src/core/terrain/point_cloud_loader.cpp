@@ -1,10 +1,13 @@
 #include "tracked_planner/terrain/point_cloud_loader.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <fstream>
+#include <iomanip>
 #include <map>
+#include <random>
 #include <set>
 #include <sstream>
 #include <vector>
@@ -14,6 +17,7 @@
 #include <pcl/filters/voxel_grid.h>
 #include <pcl/io/pcd_io.h>
 #include <pcl/io/ply_io.h>
+#include <pcl/kdtree/kdtree_flann.h>
 #include <pcl/point_types.h>
 
 #include "tracked_planner/common/status.h"
@@ -268,6 +272,46 @@ void checkPlyHeader(const std::string& path) {
 
 }  // namespace
 
+double medianPointSpacing(const pcl::PointCloud<pcl::PointXYZ>& cloud, double box,
+                          std::uint64_t seed) {
+  if (cloud.size() < 2 || !(box > 0.0)) return 0.0;
+  constexpr int kBoxes = 8;
+  constexpr std::size_t kQueries = 2000;
+  std::mt19937_64 rng(seed);
+  std::array<Eigen::Vector3f, kBoxes> centre;
+  for (auto& c : centre)
+    c = cloud[static_cast<std::size_t>(rng() % cloud.size())].getVector3fMap();
+  const auto half = static_cast<float>(box / 2.0), inner = static_cast<float>(box / 4.0);
+  pcl::PointCloud<pcl::PointXYZ>::Ptr inside(new pcl::PointCloud<pcl::PointXYZ>);
+  std::vector<std::size_t> queries;  // indices into `inside`
+  for (const auto& p : cloud.points) {
+    for (const auto& c : centre) {
+      const float d = (p.getVector3fMap() - c).cwiseAbs().maxCoeff();
+      if (d > half) continue;
+      if (d <= inner) queries.push_back(inside->size());
+      inside->push_back(p);
+      break;
+    }
+  }
+  if (inside->size() < 2 || queries.empty()) return 0.0;
+  std::shuffle(queries.begin(), queries.end(), rng);
+  if (queries.size() > kQueries) queries.resize(kQueries);
+  pcl::KdTreeFLANN<pcl::PointXYZ> kdtree;
+  kdtree.setInputCloud(inside);
+  std::vector<int> index(2);
+  std::vector<float> sq(2);
+  std::vector<float> spacing;
+  spacing.reserve(queries.size());
+  for (const std::size_t q : queries) {
+    // The point itself (distance 0) and its nearest neighbour.
+    if (kdtree.nearestKSearch((*inside)[q], 2, index, sq) < 2) continue;
+    spacing.push_back(std::min(std::sqrt(sq[1]), inner));
+  }
+  if (spacing.empty()) return 0.0;
+  std::nth_element(spacing.begin(), spacing.begin() + spacing.size() / 2, spacing.end());
+  return spacing[spacing.size() / 2];
+}
+
 std::shared_ptr<octomap::OcTree> loadPointCloud(const std::string& path,
                                                 const MapLoadOptions& options) {
   validateTransformOptions(options);
@@ -309,6 +353,20 @@ std::shared_ptr<octomap::OcTree> loadPointCloud(const std::string& path,
     finite = filtered;
   }
 
+  if (options.warn) {
+    // Boxes of 10 voxels: a few hundred points each at the voxels' spacing, bounded work on
+    // a dense cloud.
+    const double spacing =
+        options.scale * medianPointSpacing(*finite, 10.0 * options.resolution / options.scale);
+    if (spacing > options.resolution) {
+      std::ostringstream os;
+      os << std::setprecision(3) << path << ": points " << spacing
+         << " m apart (median nearest neighbour) at " << options.resolution
+         << " m voxels: the map has holes between them; a voxel size of at least " << spacing
+         << " m avoids them";
+      options.warn(os.str());
+    }
+  }
   auto tree = std::make_shared<octomap::OcTree>(options.resolution);
   try {
     for (const auto& p : finite->points) {

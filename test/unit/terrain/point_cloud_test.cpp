@@ -3,7 +3,9 @@
 #include <cmath>
 #include <limits>
 #include <set>
+#include <string>
 #include <tuple>
+#include <vector>
 
 #include <pcl/io/pcd_io.h>
 #include <pcl/io/ply_io.h>
@@ -12,6 +14,7 @@
 #include "test_files.h"
 #include "tracked_planner/common/status.h"
 #include "tracked_planner/terrain/map_loader.h"
+#include "tracked_planner/terrain/point_cloud_loader.h"
 
 namespace tracked_planner::terrain {
 namespace {
@@ -59,6 +62,40 @@ TEST(PointCloudLoader, KnownPointsGiveExactlyTheExpectedVoxels) {
   for (const char* name : {"c.pcd", "b.pcd", "c.ply"}) {
     EXPECT_EQ(occupiedCells(*loadMap(dir.file(name), options)), kExpected) << name;
   }
+}
+
+// Issue 15's holes: a cloud sparser than the voxels is loaded with a warning naming its
+// spacing; at voxels as coarse as the points, none.
+TEST(PointCloudLoader, PointsSparserThanTheVoxelsGiveAWarning) {
+  pcl::PointCloud<pcl::PointXYZ> floor;  // a 6 x 6 m floor sampled every 0.1 m, and a wall
+  for (int i = 0; i < 60; ++i) {
+    for (int j = 0; j < 60; ++j)
+      floor.push_back({0.1f * i, 0.1f * j, 0.0f});
+    for (int k = 1; k < 10; ++k)
+      floor.push_back({0.1f * i, 0.0f, 0.1f * k});
+  }
+  EXPECT_NEAR(medianPointSpacing(floor, 1.0), 0.1, 1e-5);
+  EXPECT_NEAR(medianPointSpacing(floor, 1.0, 7), 0.1, 1e-5);
+  test::TempDir dir;
+  pcl::io::savePCDFileBinary(dir.file("floor.pcd"), floor);
+  for (const auto& [resolution, scale, warns] :
+       {std::tuple{0.05, 1.0, true}, {0.11, 1.0, false}, {0.2, 1.0, false}, {0.11, 2.0, true}}) {
+    std::vector<std::string> warnings;
+    MapLoadOptions options;
+    options.resolution = resolution;
+    options.scale = scale;
+    options.warn = [&warnings](const std::string& m) { warnings.push_back(m); };
+    loadMap(dir.file("floor.pcd"), options);
+    ASSERT_EQ(warnings.size(), warns ? 1u : 0u) << resolution << " m, scale " << scale;
+    if (warns) {
+      EXPECT_NE(warnings[0].find(scale == 1.0 ? "points 0.1 m apart" : "points 0.2 m apart"),
+                std::string::npos)
+          << warnings[0];
+    }
+  }
+  MapLoadOptions quiet;  // no callback: no warning, same map
+  quiet.resolution = 0.05;
+  EXPECT_GT(loadMap(dir.file("floor.pcd"), quiet)->getNumLeafNodes(), 0u);
 }
 
 TEST(PointCloudLoader, ScaleAndTranslateApply) {
