@@ -156,5 +156,52 @@ TEST(CandidateRanker, LazyRankingSimulatesAFractionForMostOfTheProgress) {
       << "all " << all.mean_h << ", lazy " << lazy.mean_h << ", start " << h_start;
 }
 
+// Candidates driving straight into a goal 1 m ahead end at their first state inside it (the
+// search would test only their last state), and never run longer.
+TEST(CandidateRanker, CandidatesEndAtTheirFirstStateInTheGoal) {
+  test::PropagationFixture f;
+  ob::RealVectorBounds ahead(2);
+  ahead.setLow(1.0);
+  ahead.setHigh(1.0);
+  f.si->getControlSpace()->as<oc::RealVectorControlSpace>()->setBounds(ahead);
+  f.si->setMinMaxControlDuration(kMinSteps, kMaxSteps);
+  const ob::ScopedState<> start = f.start();
+  const Eigen::Vector3d goal_point = f.space->contactPoint(start.get()) + Eigen::Vector3d(1, 0, 0);
+  const ContactGoal goal(f.si, f.space.get(), goal_point, 0.5);
+  const auto heuristic = std::make_shared<const traversability::Heuristic>(
+      traversability::TraversabilityGraph::build(*f.map, test::shippedTraversability()), goal_point,
+      0.5);
+
+  // Steps of full speed ahead until the first state in the goal.
+  oc::Control* u = f.si->allocControl();
+  u->as<oc::RealVectorControlSpace::ControlType>()->values[0] = 1.0;
+  u->as<oc::RealVectorControlSpace::ControlType>()->values[1] = 1.0;
+  ob::ScopedState<> from = start, to(f.space);
+  unsigned reach = 0;
+  while (reach < kMaxSteps && !goal.contains(from.get())) {
+    f.propagator->propagate(from.get(), u, 0.1, to.get());
+    from = to;
+    ++reach;
+  }
+  ASSERT_GT(reach, kMinSteps);
+  ASSERT_LT(reach, kMaxSteps);
+
+  RankingSettings settings;
+  settings.k = 1;
+  const auto ranker = makeRanker(f, heuristic, settings);
+  ranker->setGoal(&goal);
+  ob::ScopedState<> dest(f.space);
+  int reached = 0;
+  for (int i = 0; i < kCalls; ++i) {
+    const unsigned steps = ranker->choose(start.get(), u, dest.get());
+    EXPECT_LE(steps, reach);
+    EXPECT_EQ(goal.contains(dest.get()), steps == reach) << steps;
+    reached += steps == reach ? 1 : 0;
+  }
+  EXPECT_GT(reached, kCalls / 2);  // durations 2-20 drawn uniformly: most reach it
+  EXPECT_FALSE(goal.reached());
+  f.si->freeControl(u);
+}
+
 }  // namespace
 }  // namespace tracked_planner::planning

@@ -6,6 +6,7 @@
 #include <ompl/control/spaces/RealVectorControlSpace.h>
 
 #include "propagation_fixture.h"
+#include "tracked_planner/planning/contact_goal.h"
 #include "tracked_planner/planning/physics_propagator.h"
 #include "tracked_planner/planning/physics_state_space.h"
 
@@ -75,6 +76,34 @@ TEST(PhysicsValidityChecker, FlagsAndAttitudeMakeStatesInvalid) {
   q[2] = rolled.y();
   q[3] = rolled.z();
   EXPECT_FALSE(f.si->isValid(s.get()));
+}
+
+// The goal region as the ranker and KPIECE1's cells see it: contains() tests without recording
+// the goal as reached, gap() is the metric distance outside the disc, and the projection's
+// fourth coordinate separates goal states.
+TEST(PhysicsStateSpace, ProjectionTellsGoalStatesApart) {
+  Fixture f;
+  const ob::ScopedState<> s = f.start();
+  const Eigen::Vector3d contact = f.space->contactPoint(s.get());
+  ContactGoal near(f.si, f.space.get(), contact + Eigen::Vector3d(0.3, 0.0, 0.0), 0.5);
+  ContactGoal far(f.si, f.space.get(), contact + Eigen::Vector3d(3.0, 0.0, 0.0), 0.5);
+  EXPECT_TRUE(near.contains(s.get()));
+  EXPECT_FALSE(near.reached());
+  EXPECT_FALSE(far.contains(s.get()));
+  EXPECT_NEAR(near.gap(contact), -0.2, 1e-9);
+  EXPECT_NEAR(far.gap(contact), 2.5, 1e-9);
+
+  EXPECT_EQ(f.space->getDefaultProjection()->getDimension(), 3u);
+  Eigen::VectorXd p(4);
+  for (const ContactGoal* goal : {&near, &far}) {
+    f.space->separateGoalInProjection(
+        [goal](const ob::State* state) { return goal->contains(state); });
+    const auto projection = f.space->getDefaultProjection();
+    ASSERT_EQ(projection->getDimension(), 4u);
+    projection->project(s.get(), p);
+    EXPECT_EQ(p[3], goal == &near ? 1.0 : 0.0);
+    EXPECT_NEAR((p.head<3>() - f.space->chassisPosition(s.get())).norm(), 0.0, 1e-12);
+  }
 }
 
 }  // namespace
