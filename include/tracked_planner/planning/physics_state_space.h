@@ -48,9 +48,9 @@ class PhysicsStateSpace : public ompl::base::RealVectorStateSpace {
 
   /// @brief Makes the default projection tell the states `in_goal` accepts from the rest (a
   /// fourth coordinate): KPIECE1 keeps a new motion only when it reaches a cell that is new or
-  /// covered less than the average, so it dropped most motions into a goal region whose cells
-  /// the tree already covered around it, without testing them for the goal. Call before the
-  /// planner's setup.
+  /// covered at most two thirds of the average (else 1 in 20), so it dropped most motions into
+  /// a goal region whose cells the tree already covered, without testing them for the goal.
+  /// Call before the planner's setup.
   void separateGoalInProjection(GoalTest in_goal);
   /// @brief RealVectorStateSpace's, counted (liveStates()).
   ompl::base::State* allocState() const override;
