@@ -1,6 +1,10 @@
 #pragma once
 
+#include <cstdint>
 #include <string>
+
+#include <ompl/util/Console.h>
+#include <ompl/util/RandomNumbers.h>
 
 #include "tracked_planner/physics/robot_config.h"
 #include "tracked_planner/planning/planner_settings.h"
@@ -24,6 +28,14 @@ inline traversability::TraversabilitySettings shippedTraversability() {
 /// @brief The planner settings shipped in config/.
 inline planning::PlannerSettings shippedPlannerSettings() {
   return planning::loadPlannerSettings(std::string(TP_SOURCE_DIR) + "/config/planner.yaml");
+}
+
+/// @brief Seeds every RNG OMPL creates from here on, as a plan does: a test that samples
+/// through OMPL (rankers, state samplers, planners) gets the same draws on every run.
+inline void seedOmpl(std::uint32_t seed) {
+  ompl::msg::setLogLevel(ompl::msg::LOG_NONE);  // "seeds were drawn before": reseeded all the same
+  ompl::RNG::setSeed(seed);
+  ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
 }
 
 }  // namespace tracked_planner::test

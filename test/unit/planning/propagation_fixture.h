@@ -18,6 +18,7 @@ namespace tracked_planner::test {
 /// @brief An OMPL control problem over the physical state on `flat`: the robot at the origin,
 /// the physics propagator, the validity checker, 0.1 s propagation steps, chassis positions
 /// bounded by `bounds`. Controls are the two track speeds (flippers hold the default posture).
+/// OMPL's RNGs are seeded first, so what a test samples is the same on every run.
 struct PropagationFixture {
   physics::RobotConfig robot = shippedRobot();
   std::shared_ptr<octomap::OcTree> map = terrain::makeBuiltinWorld("flat", 0.05).tree;
@@ -29,6 +30,7 @@ struct PropagationFixture {
   explicit PropagationFixture(physics::ModelType model = physics::ModelType::kSurface,
                               const Eigen::AlignedBox3d& bounds = Eigen::AlignedBox3d(
                                   Eigen::Vector3d(-3, -4, -1), Eigen::Vector3d(13, 4, 2))) {
+    seedOmpl(1);
     sim = std::make_unique<physics::Simulation>(map, robot.vehicle, model, robot.world);
     sim->placeRobot(0.0, 0.0, 0.0, 0.0);
     space = std::make_shared<planning::PhysicsStateSpace>(sim->snapshotSize(), bounds,

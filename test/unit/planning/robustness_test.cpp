@@ -96,6 +96,7 @@ struct Search {
   std::shared_ptr<PhysicsValidityChecker> checker;
 
   Search() {
+    test::seedOmpl(1);
     sim.placeRobot(0.0, 0.0, 0.0, 0.0);
     space = std::make_shared<PhysicsStateSpace>(
         sim.snapshotSize(),
@@ -157,7 +158,7 @@ TEST(PhysicsExplosion, TheStateIsRejectedAndTheWorldRecovers) {
 
 TEST(PhysicsExplosion, PlanningContinuesPastExplodedMotions) {
   Search f;
-  ompl::RNG::setSeed(3);
+  test::seedOmpl(3);
   // One propagation step in 11: every motion of 11 steps or more is cut by an explosion.
   auto exploding = std::make_shared<ExplodingPropagator>(f.si.get(), f.propagator, 11, 1e6);
   f.si->setStatePropagator(exploding);
