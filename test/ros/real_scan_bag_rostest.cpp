@@ -1,7 +1,7 @@
 // The node on a real map (test/ros/real_scan_bag.test, issue 15): the map publisher loads the
 // shared scan (../shared/data beside the repository) at 0.1 m, unconditioned, as a sensor's
-// map arrives, with the robot's static tf; the test records both into a bag with the rosbag
-// API as `rosbag record` does (connection headers kept, so latched topics replay latched),
+// map arrives, with the robot's tf; the test records the map (connection header kept, so it
+// replays latched) and the robot's pose as /tf at 10 Hz, both stamped an hour ago, into a bag,
 // stops the publisher, runs `roslaunch tracked_planner bag.launch bag:=FILE` and asks `~plan`
 // from the robot's tf pose to a goal on the scan's open ground.
 #include <gtest/gtest.h>
@@ -147,16 +147,27 @@ TEST(RealScanBagTest, PlansOnTheRealScanPlayedFromABag) {
 
   const std::string bag_path =
       "/tmp/tracked_planner_real_scan_" + std::to_string(getpid()) + ".bag";
+  // A robot's bag: the map, and the robot's pose on /tf at 10 Hz as localisation publishes it,
+  // stamped when they were recorded (an hour ago): the node must take the bag's clock.
+  const ros::Time recorded = ros::Time::now() - ros::Duration(3600.0);
+  constexpr int kPoses = 30;
   {
     rosbag::Bag bag(bag_path, rosbag::bagmode::Write);
-    bag.write("/tf_static", tfs.front());
-    bag.write("/octomap_binary", maps.front());
+    bag.write("/octomap_binary", recorded, maps.front().getConstMessage(),
+              maps.front().getConnectionHeaderPtr());
+    for (int i = 0; i < kPoses; ++i) {
+      tf2_msgs::TFMessage tf = *tfs.front().getConstMessage();
+      const ros::Time stamp = recorded + ros::Duration(0.1 * i);
+      tf.transforms[0].header.stamp = stamp;
+      bag.write("/tf", stamp, tf);
+    }
   }
   {
     rosbag::Bag bag(bag_path, rosbag::bagmode::Read);
     rosbag::View view(bag);
-    ASSERT_EQ(view.size(), 2U);
+    ASSERT_EQ(view.size(), 1U + kPoses);
     for (const rosbag::ConnectionInfo* c : view.getConnections()) {
+      if (c->topic != "/octomap_binary") continue;
       EXPECT_EQ(c->header->count("latching") ? c->header->at("latching") : "", "1")
           << c->topic << " must replay latched";
     }
