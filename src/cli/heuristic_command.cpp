@@ -115,9 +115,10 @@ void writePng(const Heuristic& h, const HeuristicArgs& args, const Eigen::Vector
   std::remove(data.c_str());
 }
 
-// One row per vertex with every attribute, for offline analysis.
-void writeCsv(const Heuristic& h, const std::string& path) {
-  const auto& g = h.graph();
+// One row per vertex with every attribute and its label (none: the goal was refused, every
+// label inf), for offline analysis.
+void writeCsv(const traversability::TraversabilityGraph& g, const std::vector<double>* labels,
+              const std::string& path) {
   std::ofstream out(path);
   out << "x,y,z,class,cost,label,slope_deg,step_height,obstacle_distance,support,roughness,"
          "clearance,neighbours\n";
@@ -125,8 +126,8 @@ void writeCsv(const Heuristic& h, const std::string& path) {
   for (size_t i = 0; i < g.numVertices(); ++i) {
     const auto& p = g.positions()[i];
     out << p.x() << ',' << p.y() << ',' << p.z() << ',' << static_cast<int>(a.classes[i]) << ','
-        << a.cost[i] << ',' << h.labels()[i] << ',' << a.slope_deg[i] << ',' << a.step_height[i]
-        << ',' << a.obstacle_distance[i] << ',' << a.support[i] << ','
+        << a.cost[i] << ',' << (labels ? (*labels)[i] : HUGE_VAL) << ',' << a.slope_deg[i] << ','
+        << a.step_height[i] << ',' << a.obstacle_distance[i] << ',' << a.support[i] << ','
         << g.surfaceNormals().roughness[i] << ',' << g.surface().clearance[i] << ','
         << g.surfaceNormals().neighbours[i] << '\n';
   }
@@ -156,8 +157,17 @@ void runHeuristic(const HeuristicArgs& args) {
                           : traversability::loadTraversabilitySettings(args.config),
       physics::loadRobotConfig(args.robot_config).limits);
 
-  const Heuristic h(traversability::TraversabilityGraph::build(*tree, settings), goal, goal_radius);
-  const auto& g = h.graph();
+  const auto graph = traversability::TraversabilityGraph::build(*tree, settings);
+  // The graph's CSV is what tells why a goal is refused, so it is written then too.
+  const Heuristic h = [&] {
+    try {
+      return Heuristic(graph, goal, goal_radius);
+    } catch (const Error&) {
+      if (!args.csv.empty()) writeCsv(*graph, nullptr, args.csv);
+      throw;
+    }
+  }();
+  const auto& g = *graph;
 
   std::unique_ptr<Eigen::Vector3d> start;
   if (!args.start.empty())
@@ -177,7 +187,7 @@ void runHeuristic(const HeuristicArgs& args) {
   const double h_start = start ? h.h(*start) : Heuristic::kUnknown;
 
   if (!args.png.empty()) writePng(h, args, start.get());
-  if (!args.csv.empty()) writeCsv(h, args.csv);
+  if (!args.csv.empty()) writeCsv(g, &h.labels(), args.csv);
 
   size_t counts[4] = {0, 0, 0, 0};
   for (TerrainClass c : g.classes())
@@ -258,7 +268,9 @@ void registerHeuristicCommand(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--png", args->png,
                   "write a top view coloured by cost-to-go (and a side view for multi-level maps)");
-  cmd->add_option("--csv", args->csv, "write every vertex with its attributes and label as CSV");
+  cmd->add_option("--csv", args->csv,
+                  "write every vertex with its attributes and label as CSV (also when the "
+                  "goal is refused: every label inf)");
   cmd->add_flag("--json", args->json, "print a JSON report on stdout");
   cmd->add_flag("--raw", args->raw,
                 "use a sensor map as recorded, without conditioning (docs/architecture.md)");

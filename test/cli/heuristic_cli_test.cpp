@@ -4,6 +4,7 @@
 
 #include <cstdio>
 #include <fstream>
+#include <sstream>
 #include <string>
 
 #include <nlohmann/json.hpp>
@@ -49,11 +50,31 @@ TEST(HeuristicCli, UnreachableStartIsNull) {
   EXPECT_EQ(j.at("h_start_state"), "unreachable");
 }
 
-TEST(HeuristicCli, BadGoalIsAOneLineTypedError) {
-  const CliRun run = runCli("heuristic --map builtin:flat --resolution 0.1 --goal 5,0,3 --json");
+// The graph's CSV is still written, every label inf: it is what tells why the goal is refused.
+TEST(HeuristicCli, BadGoalIsAOneLineTypedErrorAndTheGraphIsStillWritten) {
+  const std::string csv = "/tmp/tracked_planner_heuristic_cli_refused.csv";
+  std::remove(csv.c_str());
+  const CliRun run =
+      runCli("heuristic --map builtin:flat --resolution 0.1 --goal 5,0,3 --json --csv " + csv);
   EXPECT_NE(run.exit_code, 0);
   EXPECT_NE(run.err.find("invalid_goal"), std::string::npos) << run.err;
   EXPECT_EQ(run.err.find('\n'), run.err.size() - 1) << run.err;
+
+  std::ifstream f(csv);
+  std::string line;
+  ASSERT_TRUE(std::getline(f, line)) << "no CSV written";
+  EXPECT_EQ(line.rfind("x,y,z,class,cost,label,", 0), 0u) << line;
+  int rows = 0;
+  while (std::getline(f, line)) {
+    std::stringstream ss(line);
+    std::string field;
+    for (int k = 0; k <= 5; ++k)
+      std::getline(ss, field, ',');
+    EXPECT_EQ(field, "inf") << line;
+    ++rows;
+  }
+  EXPECT_GT(rows, 1000);
+  std::remove(csv.c_str());
 }
 
 }  // namespace
