@@ -11,7 +11,8 @@ struct ConditioningSettings {
   /// Every surface top is made solid at least this far down (m), as builtin worlds are; 0 off.
   double solid_depth = 0.2;
   /// Drop isolated returns: top cells with at most one occupied horizontal neighbour and
-  /// nothing in the nine cells above.
+  /// nothing in the nine cells above, unless tops near their level lie within the hole reach
+  /// (`max_hole`) around them: sparse ground, which hole filling joins.
   bool drop_isolated = true;
   /// Move a top by one cell to the median of the tops within one cell of it in its 3 x 3
   /// columns (at least five of them): noise straddling a voxel boundary, not edges.

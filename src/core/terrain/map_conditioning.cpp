@@ -55,16 +55,38 @@ bool anyCellIn(ColumnRuns::Span column, int lo, int hi) {
   return false;
 }
 
+// True when the column has a top (a run's highest cell) in lo .. hi.
+bool anyTopIn(ColumnRuns::Span column, int lo, int hi) {
+  for (const Run& r : column) {
+    if (r.second > hi) return false;
+    if (r.second >= lo) return true;
+  }
+  return false;
+}
+
 // A top cell with at most one of its eight horizontal neighbours occupied and the nine cells
 // above it empty: a return in the air (dust, vegetation, the robot's own returns) or a single
-// noisy sample sticking one cell out of a floor.
-bool isolatedTop(const ColumnRuns& columns, const Around& at, int z) {
-  int lateral = 0;
+// noisy sample sticking one cell out of a floor. Unless it is sparse ground: at most one top
+// near its level (within one cell) among the eight, but two or more in the ring out to `reach`
+// columns, the reach of hole filling, which joins it to them (points further apart than the
+// voxels leave most ground samples without neighbours).
+bool isolatedTop(const ColumnRuns& columns, const Around& at, int z, int reach) {
+  int lateral = 0, near_level = 0;
   for (int dx = -1; dx <= 1; ++dx) {
     for (int dy = -1; dy <= 1; ++dy) {
       const ColumnRuns::Span column = at.runs(columns, dx, dy);
       if (anyCellIn(column, z + 1, z + 1)) return false;
-      if ((dx != 0 || dy != 0) && anyCellIn(column, z, z) && ++lateral > 1) return false;
+      if (dx == 0 && dy == 0) continue;
+      if (anyCellIn(column, z, z) && ++lateral > 1) return false;
+      if (anyTopIn(column, z - 1, z)) ++near_level;
+    }
+  }
+  if (near_level > 1) return true;
+  int ring = 0;
+  for (int dx = -reach; dx <= reach; ++dx) {
+    for (int dy = -reach; dy <= reach; ++dy) {
+      if (std::max(std::abs(dx), std::abs(dy)) < 2) continue;
+      if (anyTopIn(at.runs(columns, dx, dy), z - 1, z + 1) && ++ring > 1) return false;
     }
   }
   return true;
@@ -150,8 +172,8 @@ void addSolid(int top, int bottom, int below_top, int depth_cells, RunsBuilder* 
 // `evaluate` (grid order; empty: every column) limits the work to the flagged columns, the
 // others are copied as they are. Flags in `changed` the columns whose tops it changed (moved,
 // dropped, or merged into the run above).
-ColumnRuns cleanTops(const ColumnRuns& in, bool drop_isolated, bool smooth_tops, int depth_cells,
-                     const std::vector<char>& evaluate, std::vector<char>* changed,
+ColumnRuns cleanTops(const ColumnRuns& in, bool drop_isolated, int reach, bool smooth_tops,
+                     int depth_cells, const std::vector<char>& evaluate, std::vector<char>* changed,
                      ConditioningReport* report) {
   RunsBuilder out(in);
   changed->assign(static_cast<std::size_t>(in.sizeX()) * in.sizeY(), 0);
@@ -162,14 +184,14 @@ ColumnRuns cleanTops(const ColumnRuns& in, bool drop_isolated, bool smooth_tops,
       if (runs.empty() || (!evaluate.empty() && !evaluate[i])) continue;
       out.copyColumns(in, copy_from, i);
       copy_from = i + 1;
-      const Around at(in, x, y, 1);
+      const Around at(in, x, y, std::max(1, reach));
       const std::size_t runs_before = out.numRuns();
       bool moved = false;
       int below_top = std::numeric_limits<int>::min();  // top of the (new) run below
       for (std::size_t r = 0; r < runs.size(); ++r) {
         const auto [bottom, old_top] = runs[r];
         int top = old_top;
-        if (drop_isolated && isolatedTop(in, at, top)) {
+        if (drop_isolated && isolatedTop(in, at, top, reach)) {
           ++report->dropped;
           moved = true;
           if (top == bottom) continue;  // the run was that one cell
@@ -376,13 +398,13 @@ ConditioningReport conditionMap(octomap::OcTree& tree, const ConditioningSetting
   const ColumnRuns columns(tree);
   const double res = tree.getResolution();
   const int depth_cells = static_cast<int>(std::ceil(settings.solid_depth / res - 1e-9));
-  std::vector<char> changed;  // columns whose tops changed since the last median pass
-  ColumnRuns result = cleanTops(columns, settings.drop_isolated, settings.smooth_tops, depth_cells,
-                                {}, &changed, &report);
-  // Each pass fills what the last one made bridgeable, so a patch is filled from its rim in;
-  // a trench wider than the max hole gives no bridge in any pass.
   HoleRule rule;
   rule.max_cells = static_cast<int>(std::floor(settings.max_hole / res + 1e-9));
+  std::vector<char> changed;  // columns whose tops changed since the last median pass
+  ColumnRuns result = cleanTops(columns, settings.drop_isolated, rule.max_cells,
+                                settings.smooth_tops, depth_cells, {}, &changed, &report);
+  // Each pass fills what the last one made bridgeable, so a patch is filled from its rim in;
+  // a trench wider than the max hole gives no bridge in any pass.
   rule.rim_from = static_cast<int>(std::ceil(kRimFrom / res - 1e-9)) + 1;
   rule.rim_to = static_cast<int>(std::ceil(kRimDepth / res - 1e-9));
   std::vector<char> active, next;  // empty: every column
@@ -398,8 +420,8 @@ ConditioningReport conditionMap(octomap::OcTree& tree, const ConditioningSetting
     const std::vector<char> evaluate = settings.incremental_median
                                            ? columnsToEvaluate(result, changed, depth_cells)
                                            : std::vector<char>{};  // every column
-    result =
-        cleanTops(result, /*drop_isolated=*/false, true, depth_cells, evaluate, &changed, &report);
+    result = cleanTops(result, /*drop_isolated=*/false, 0, true, depth_cells, evaluate, &changed,
+                       &report);
   }
   report.cells_before = columns.numCells();
   report.cells_after = result.numCells();

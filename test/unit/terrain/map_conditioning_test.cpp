@@ -233,11 +233,13 @@ TEST(MapConditioning, UnchangedMapKeepsItsValues) {
   EXPECT_EQ(bytes(tree), before);
 }
 
-// Issue 15's holes: scanned floors whose points are sparser than the voxels or that lost
-// samples are continuous ground after conditioning, at the floor's height.
+// Issue 15's holes: scanned floors whose points are sparser than the voxels (up to about
+// twice the voxel apart, when most samples have no neighbour: they are ground, not returns in
+// the air) or that lost samples are continuous ground after conditioning, at its height.
 TEST(MapConditioning, HolesInScannedGroundAreFilled) {
   for (const char* spec : {"scan:spacing=0.07,seed=2:builtin:flat",
                            "scan:spacing=0.06,noise=0.005,seed=3:builtin:flat",
+                           "scan:spacing=0.1,noise=0.005,seed=6:builtin:flat",
                            "scan:dropout=0.6,noise=0.01,seed=4:builtin:flat"}) {
     SCOPED_TRACE(spec);
     const auto raw = scan(spec);
@@ -254,6 +256,50 @@ TEST(MapConditioning, HolesInScannedGroundAreFilled) {
     // Nothing above the floor.
     EXPECT_EQ(groundFraction(tree, -1.0, 4.0, -1.5, 1.5, 0.07, 0.5), 0.0);
   }
+}
+
+// A floor sampled every second column (points 0.1 m apart at 0.05 m voxels: no sample has a
+// neighbour) is ground and is filled; returns in the air above it, single or in pairs, are
+// still dropped, and a post (a real obstacle) stays whole.
+TEST(MapConditioning, SparseGroundStaysAndReturnsInTheAirAreDropped) {
+  constexpr int kO = 32768, kFloor = kO;
+  std::set<Cell> cells;
+  for (int x = 0; x < 60; x += 2) {
+    for (int y = 0; y < 60; y += 2)
+      cells.emplace(kO + x, kO + y, kFloor);
+  }
+  const std::vector<Cell> strays = {{kO + 10, kO + 10, kFloor + 6},
+                                    {kO + 31, kO + 20, kFloor + 5},
+                                    {kO + 20, kO + 40, kFloor + 4},
+                                    {kO + 21, kO + 40, kFloor + 4}};
+  cells.insert(strays.begin(), strays.end());
+  std::set<Cell> post;
+  for (int x = 40; x < 43; ++x) {
+    for (int y = 40; y < 43; ++y) {
+      for (int z = 1; z <= 10; ++z)
+        post.emplace(kO + x, kO + y, kFloor + z);
+    }
+  }
+  cells.insert(post.begin(), post.end());
+  auto tree = treeOf(cells);
+  conditionMap(*tree, {});
+  const auto occupied = [&](const Cell& c) {
+    const octomap::OcTreeNode* node = tree->search(keyOf(c));
+    return node != nullptr && tree->isNodeOccupied(node);
+  };
+  for (const Cell& c : strays)
+    EXPECT_FALSE(occupied(c)) << std::get<0>(c) - kO << ", " << std::get<1>(c) - kO;
+  for (const Cell& c : post)
+    EXPECT_TRUE(occupied(c)) << std::get<2>(c) - kFloor;
+  int floor = 0, inner = 0;
+  for (int x = 1; x < 58; ++x) {
+    for (int y = 1; y < 58; ++y) {
+      if (x >= 39 && x <= 43 && y >= 39 && y <= 43) continue;  // the post and its foot
+      ++inner;
+      floor += occupied({kO + x, kO + y, kFloor});
+    }
+  }
+  EXPECT_EQ(floor, inner);
 }
 
 // A 0.3 m trench (builtin:gap) stays a trench at 0.05 and 0.1 m voxels, noise and all, while
