@@ -20,6 +20,7 @@ track:
   tensioner_stiffness: 5.0e4 # tensioner spring (N/m); 0 = constant-force tensioner (docs/findings.md)
   tensioner_damping: 500.0   # tensioner damping (N s/m)
   tensioner_travel: 0.05     # constant-force tensioner only: idler travel out of its built position (m)
+  wheel_clearance: 5.0e-4    # chain: wheel contact cylinder inside the wrapped plates (m); -surface_layer seats them on the pitch line
 
 flippers:
   element_count: 24          # chain elements per flipper track
@@ -48,6 +49,7 @@ world:
   iterations: 20             # QuickStep iterations per substep (chain model)
   chain_substeps: 6          # ODE steps per step for the chain: hinge stiffness grows as 1/substep^2
   chain_erp: 0.95            # the chain world's ERP at the full step (0.76 per substep after rescaling)
+  chain_projection: 0        # chain loops projected after each step: 0 off, 1 positions, 2 and velocities (docs/findings.md)
   surface_iterations: 20     # QuickStep iterations (surface model)
   erp: 0.2                   # joint error reduction (also the planar joint's correction)
   cfm: 1.0e-6                # constraint force mixing

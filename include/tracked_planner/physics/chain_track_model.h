@@ -3,6 +3,7 @@
 #include <memory>
 #include <vector>
 
+#include "tracked_planner/physics/loop_projection.h"
 #include "tracked_planner/physics/planar_joint.h"
 #include "tracked_planner/physics/track_path.h"
 #include "tracked_planner/physics/vehicle_model.h"
@@ -29,6 +30,7 @@ class ChainTrackModel : public VehicleModel {
   double maxHingeError() const override;
   bool isWheel(dBodyID body) const override;
   void finishStep() override;
+  void endStep() override;
   size_t solverStateSize() const override { return warm_.size() * kWarmDoubles; }
   void saveSolverState(double* out) const override;
   void restoreSolverState(const double* in) override;
@@ -56,6 +58,10 @@ class ChainTrackModel : public VehicleModel {
   double loopHingeError(int loop) const;
   /// @brief Number of chain loops (2 main tracks plus one per flipper).
   int loopCount() const { return 2 * static_cast<int>(pairs_.size()); }
+  /// @brief With world.chain_projection: the largest hinge gap and planar offset (m) the ODE
+  /// solve left in the last step, before the projection closed them (0 without projection).
+  double unprojectedHingeGap() const { return last_raw_hinge_; }
+  double unprojectedPlanarOffset() const { return last_raw_planar_; }
 
  private:
   struct Wheel {
@@ -100,6 +106,8 @@ class ChainTrackModel : public VehicleModel {
     Eigen::Vector3d tensioner_axis = Eigen::Vector3d::Zero();  ///< carrier frame
     double pitch = 0.0;
     double drive_radius = 0.0;
+    double plane_y = 0.0;  ///< the loop's plane: y in the carrier frame
+    double link_inv_mass = 0.0, link_inv_inertia = 0.0;  ///< inertia about the hinge axis
   };
   /// The left and right loops of one kind (main tracks, front or rear flippers).
   struct LoopPair {
@@ -126,6 +134,11 @@ class ChainTrackModel : public VehicleModel {
   void applyWarmStart();
   /// @brief Pushes every tensioned idler out along its travel with the loop's pretension.
   void applyPretension();
+  /// @brief Post-stabilisation (world.chain_projection) of every loop.
+  void projectLoops();
+  /// @brief Links of `loop` onto its plane with their hinges closed (and velocities with
+  /// `velocities`), the carrier held.
+  void projectLoop(const Loop& loop, bool velocities);
   /// @brief Builds a left/right pair of loops; bodies side by side, joints interleaved.
   void buildPair(const LoopSpec spec[2]);
   /// @brief Bodies (wheels, elements) of one loop; returns its hinge points.
@@ -134,6 +147,11 @@ class ChainTrackModel : public VehicleModel {
   std::vector<LoopPair> pairs_;  ///< main tracks, then front and rear flippers
   std::vector<std::unique_ptr<PlanarJoint>> planar_;
   std::vector<WarmJoint> warm_;
+  LoopProjection projection_;
+  std::vector<LoopProjection::Link> projected_;   ///< scratch
+  std::vector<Eigen::Vector3d> projected_rates_;  ///< scratch
+  double raw_hinge_ = 0.0, raw_planar_ = 0.0;     ///< this step's, before projection
+  double last_raw_hinge_ = 0.0, last_raw_planar_ = 0.0;
   ///< never reallocates: ODE points into the feedback
 };
 

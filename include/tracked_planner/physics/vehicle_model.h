@@ -67,6 +67,8 @@ class VehicleModel {
   virtual void prepareStep() = 0;
   /// @brief Called after each ODE step (substep) that prepareStep() prepared.
   virtual void finishStep() {}
+  /// @brief Called once per step, after its last substep's finishStep().
+  virtual void endStep() {}
   /// @brief Doubles of solver state (warm-start forces) that snapshots carry after the bodies.
   virtual size_t solverStateSize() const { return 0; }
   /// @brief Writes solverStateSize() doubles.

@@ -38,6 +38,10 @@ struct TrackParams {
   double tensioner_stiffness = 5e4;
   double tensioner_travel = 0.05;    ///< Constant-force tensioner: the idler's outward travel (m).
   double tensioner_damping = 500.0;  ///< Tensioner damping (N s/m).
+  /// Chain model: gap between a wheel's contact cylinder and the plates wrapped round it (m).
+  /// Negative overlaps them: contacts correct only penetration past the world's surface_layer,
+  /// so -surface_layer seats the links on their pitch line instead of that much inside it.
+  double wheel_clearance = 5e-4;
 };
 
 /// @brief Which main axle a flipper pair turns about.

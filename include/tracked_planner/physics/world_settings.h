@@ -33,6 +33,12 @@ struct WorldSettings {
   /// hinges open by what one step's unconverged solve leaves, and ERP is the part of it the
   /// next step takes back (see docs/architecture.md, chain model).
   double chain_erp = 0.0;
+  /// Chain model post-stabilisation (LoopProjection): 0 off; 1 after each step every loop's
+  /// links are projected back onto their track plane and their hinges closed (positions);
+  /// 2 the velocities as well (no hinge-separating or out-of-plane link velocity left).
+  int chain_projection = 0;
+  /// Project after every substep instead of once per step.
+  bool chain_projection_every_substep = false;
   double cfm = 1e-6;                ///< Global constraint force mixing.
   double gravity = -9.81;           ///< Gravity along world z (m/s^2).
   double surface_layer = 0.002;     ///< Allowed penetration before correction (m).

@@ -144,6 +144,8 @@ void ChainTrackModel::applyPretension() {
 }
 
 void ChainTrackModel::finishStep() {
+  if (world_.settings().chain_projection > 0 && world_.settings().chain_projection_every_substep)
+    projectLoops();
   for (WarmJoint& w : warm_) {
     const dJointFeedback& f = w.feedback;
     // The solve's torque on body 1 less the moment of its force about body 1's origin.
@@ -161,6 +163,84 @@ void ChainTrackModel::finishStep() {
     for (int i = 0; i < 3; ++i) {
       w.force[i] += f.f1[i];
       w.torque[i] += t[i] - along * w.axis[i];
+    }
+  }
+}
+
+void ChainTrackModel::endStep() {
+  if (world_.settings().chain_projection > 0 && !world_.settings().chain_projection_every_substep)
+    projectLoops();
+  last_raw_hinge_ = raw_hinge_;
+  last_raw_planar_ = raw_planar_;
+  raw_hinge_ = 0.0;
+  raw_planar_ = 0.0;
+}
+
+void ChainTrackModel::projectLoops() {
+  const bool velocities = world_.settings().chain_projection >= 2;
+  for (const LoopPair& pair : pairs_) {
+    for (const Loop& loop : pair.loop)
+      projectLoop(loop, velocities);
+  }
+}
+
+void ChainTrackModel::projectLoop(const Loop& loop, bool velocities) {
+  // Work in the carrier's frame, the carrier held (it outweighs a link 30-700 times): a link
+  // is (x, z, theta) there once it lies on its plane with its hinge axis along the normal.
+  const Eigen::Matrix3d rc = bodyRotation(loop.carrier);
+  const Eigen::Vector3d pc = bodyPosition(loop.carrier);
+  const size_t n = loop.links.size();
+  projected_.resize(n);
+  for (size_t i = 0; i < n; ++i) {
+    const dBodyID body = loop.links[i];
+    const Eigen::Vector3d p = rc.transpose() * (bodyPosition(body) - pc);
+    const Eigen::Matrix3d r = rc.transpose() * bodyRotation(body);
+    raw_planar_ = std::max(raw_planar_, std::abs(p.y() - loop.plane_y));
+    LoopProjection::Link& l = projected_[i];
+    l.x = p.x();
+    l.z = p.z();
+    l.theta = std::atan2(r(2, 0), r(0, 0));
+    l.inv_mass = loop.link_inv_mass;
+    l.inv_inertia = loop.link_inv_inertia;
+  }
+  const double half_pitch = 0.5 * loop.pitch;
+  // Newton on the exact constraints: a step's gaps (< 1 cm) close to 1e-7 m in 2-3 iterations.
+  const double raw_gap = projection_.projectPositions(&projected_, half_pitch, 4, 1e-7);
+  raw_hinge_ = std::max(raw_hinge_, raw_gap);
+  const Eigen::Vector3d vc(dBodyGetLinearVel(loop.carrier));
+  const Eigen::Vector3d wc(dBodyGetAngularVel(loop.carrier));
+  if (velocities) {
+    // Velocities relative to the carrier's frame, in its coordinates; theta turns about -y.
+    projected_rates_.resize(n);
+    for (size_t i = 0; i < n; ++i) {
+      const dBodyID body = loop.links[i];
+      const LoopProjection::Link& l = projected_[i];
+      const Eigen::Vector3d at = pc + rc * Eigen::Vector3d(l.x, loop.plane_y, l.z);
+      const Eigen::Vector3d v =
+          rc.transpose() * (Eigen::Vector3d(dBodyGetLinearVel(body)) - vc - wc.cross(at - pc));
+      const Eigen::Vector3d w = rc.transpose() * (Eigen::Vector3d(dBodyGetAngularVel(body)) - wc);
+      projected_rates_[i] = Eigen::Vector3d(v.x(), v.z(), -w.y());
+    }
+    projection_.projectVelocities(projected_, half_pitch, &projected_rates_);
+  }
+  for (size_t i = 0; i < n; ++i) {
+    const dBodyID body = loop.links[i];
+    const LoopProjection::Link& l = projected_[i];
+    const double c = std::cos(l.theta), s = std::sin(l.theta);
+    Eigen::Matrix3d local;
+    local << c, 0.0, s, 0.0, -1.0, 0.0, s, 0.0, -c;
+    const Eigen::Matrix3d r = rc * local;
+    const Eigen::Vector3d p = pc + rc * Eigen::Vector3d(l.x, loop.plane_y, l.z);
+    dBodySetPosition(body, p.x(), p.y(), p.z());
+    const dMatrix3 m = {r(0, 0), r(0, 1), r(0, 2), 0.0,     r(1, 0), r(1, 1),
+                        r(1, 2), 0.0,     r(2, 0), r(2, 1), r(2, 2), 0.0};
+    dBodySetRotation(body, m);
+    if (velocities) {
+      const Eigen::Vector3d& q = projected_rates_[i];
+      const Eigen::Vector3d v = vc + wc.cross(p - pc) + rc * Eigen::Vector3d(q.x(), 0.0, q.y());
+      const Eigen::Vector3d w = wc + rc * Eigen::Vector3d(0.0, -q.z(), 0.0);
+      dBodySetLinearVel(body, v.x(), v.y(), v.z());
+      dBodySetAngularVel(body, w.x(), w.y(), w.z());
     }
   }
 }
@@ -210,7 +290,7 @@ std::vector<Eigen::Vector2d> ChainTrackModel::buildLoopBodies(const LoopSpec& sp
     const double pitch_radius = w.radius + 0.5 * t.element_thickness;
     const double half_angle = std::asin(std::min(1.0, 0.5 * pitch / pitch_radius));
     const double contact_radius =
-        pitch_radius * std::cos(half_angle) - 0.5 * t.element_thickness - 5e-4;
+        pitch_radius * std::cos(half_angle) - 0.5 * t.element_thickness - t.wheel_clearance;
     Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
     pose.linear() = wheel_rot;
     pose.translation() = Eigen::Vector3d(w.x, y, w.z);
@@ -313,6 +393,10 @@ std::vector<Eigen::Vector2d> ChainTrackModel::buildLoopBodies(const LoopSpec& sp
     loop->chain.push_back(e);
     loop->links.push_back(e.body);
   }
+  // Element frames have y = -world y, so the hinge axis is body y.
+  loop->plane_y = spec.y - spec.carrier_rest.y();
+  loop->link_inv_mass = 1.0 / em.mass;
+  loop->link_inv_inertia = 1.0 / em.I[1 * 4 + 1];
   building_flipper_ = -1;
   return hinges;
 }

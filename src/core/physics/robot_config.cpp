@@ -57,6 +57,8 @@ const YamlFields<WorldSettings>& worldFields() {
     f.add("chain_substeps", &W::chain_substeps);
     f.add("chain_erp", &W::chain_erp);
     f.add("chain_warm_start", &W::chain_warm_start);
+    f.add("chain_projection", &W::chain_projection);
+    f.add("chain_projection_every_substep", &W::chain_projection_every_substep);
     f.add("erp", &W::erp);
     f.add("cfm", &W::cfm);
     f.add("gravity", &W::gravity);
@@ -92,6 +94,7 @@ const YamlFields<TrackParams>& trackFields() {
     f.add("tensioner_stiffness", &T::tensioner_stiffness);
     f.add("tensioner_damping", &T::tensioner_damping);
     f.add("tensioner_travel", &T::tensioner_travel);
+    f.add("wheel_clearance", &T::wheel_clearance);
     return f;
   }();
   return table;

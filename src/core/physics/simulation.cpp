@@ -391,6 +391,7 @@ void Simulation::step() {
     world_->step(index * static_cast<unsigned long>(substeps_) + static_cast<unsigned long>(k));
     vehicle_model_->finishStep();
   }
+  vehicle_model_->endStep();
   // Only the state between steps is snapshot state: canonical orientations there suffice for
   // bitwise restores (once per step, not per substep: the search was 10 % of a chain step).
   for (dBodyID body : vehicle_model_->bodies())

@@ -146,6 +146,8 @@ void validate(const VehicleParams& p) {
   if (!std::isfinite(t.tensioner_damping) || t.tensioner_damping < 0.0)
     fail("track tensioner_damping must be >= 0");
   requirePositive(t.tensioner_travel, "track tensioner_travel");
+  if (!std::isfinite(t.wheel_clearance) || std::abs(t.wheel_clearance) > 0.01)
+    fail("track wheel_clearance must be within +/- 0.01 m");
   if (!std::isfinite(t.element_length) || t.element_length < 0.0) {
     fail("track element_length must be >= 0 (0 = automatic)");
   }

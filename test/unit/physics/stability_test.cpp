@@ -4,6 +4,7 @@
 
 #include "flipper_robot.h"
 #include "physics_test_utils.h"
+#include "tracked_planner/physics/chain_track_model.h"
 
 namespace tracked_planner::physics {
 namespace {
@@ -75,7 +76,10 @@ double randomFlipperDrive(double seconds, unsigned seed) {
   std::uniform_real_distribution<double> front(-0.6, 1.2), rear(-0.6, 1.2);
   Simulation sim(test::world("rubble"), robot.vehicle, ModelType::kChain, robot.world);
   sim.placeRobot(0.5, 0.0, 0.0, 0.0);
-  double worst_planar = 0.0, worst_hinge = 0.0;
+  const auto& chain = dynamic_cast<const ChainTrackModel&>(sim.vehicleModel());
+  double worst_planar = 0.0, worst_hinge = 0.0, worst_spin = 0.0;
+  // What each ODE step left before the loop projection closed it (0 without projection).
+  double unprojected_hinge = 0.0, unprojected_planar = 0.0;
   double t = 0.0;
   while (t < seconds) {
     sim.setTrackSpeeds(speed(rng), speed(rng));
@@ -87,6 +91,9 @@ double randomFlipperDrive(double seconds, unsigned seed) {
       const Health h = sim.health();
       worst_planar = std::max(worst_planar, h.max_planar_error);
       worst_hinge = std::max(worst_hinge, h.max_hinge_error);
+      worst_spin = std::max(worst_spin, h.max_angular_speed);
+      unprojected_hinge = std::max(unprojected_hinge, chain.unprojectedHingeGap());
+      unprojected_planar = std::max(unprojected_planar, chain.unprojectedPlanarOffset());
       EXPECT_FALSE(h.non_finite) << "seed " << seed << " t " << t;
       EXPECT_LE(h.max_hinge_error, 0.005) << "seed " << seed << " t " << t;
       EXPECT_LE(h.max_planar_error, 0.003) << "seed " << seed << " t " << t;
@@ -110,8 +117,10 @@ double randomFlipperDrive(double seconds, unsigned seed) {
       t += std::abs(turn) / 0.5 + 2.0;
     }
   }
-  std::printf("flippers, rubble %.0f s: worst planar %.2e m, hinge %.2e m\n", seconds, worst_planar,
-              worst_hinge);
+  std::printf(
+      "flippers, rubble %.0f s: worst planar %.2e m, hinge %.2e m (before projection %.2e / "
+      "%.2e m), link spin %.0f rad/s\n",
+      seconds, worst_planar, worst_hinge, unprojected_planar, unprojected_hinge, worst_spin);
   return worst_hinge;
 }
 
