@@ -136,9 +136,9 @@ class ChainTrackModel : public VehicleModel {
   void applyPretension();
   /// @brief Post-stabilisation (world.chain_projection) of every loop.
   void projectLoops();
-  /// @brief Links of `loop` onto its plane with their hinges closed (and velocities with
-  /// `velocities`), the carrier held.
-  void projectLoop(const Loop& loop, bool velocities);
+  /// @brief Links of `loop` onto its plane with their hinges closed (`positions`), their
+  /// velocities hinge- and plane-consistent (`velocities`), the carrier held.
+  void projectLoop(const Loop& loop, bool positions, bool velocities);
   /// @brief Builds a left/right pair of loops; bodies side by side, joints interleaved.
   void buildPair(const LoopSpec spec[2]);
   /// @brief Bodies (wheels, elements) of one loop; returns its hinge points.

@@ -35,10 +35,15 @@ struct WorldSettings {
   double chain_erp = 0.0;
   /// Chain model post-stabilisation (LoopProjection): 0 off; 1 after each step every loop's
   /// links are projected back onto their track plane and their hinges closed (positions);
-  /// 2 the velocities as well (no hinge-separating or out-of-plane link velocity left).
+  /// 2 the velocities as well (no hinge-separating or out-of-plane link velocity left); 3 the
+  /// velocities only (the positions left to the Baumgarte terms).
   int chain_projection = 0;
   /// Project after every substep instead of once per step.
   bool chain_projection_every_substep = false;
+  /// With chain_projection 2: a link's turn rate relative to its carrier is capped here first
+  /// (rad/s, 0 = no cap). Wrapping the smallest wheel (0.04 m) at full speed (1 m/s) is
+  /// 25 rad/s; contacts squeezing a 0.04 kg link flick it to hundreds.
+  double chain_link_max_rate = 0.0;
   double cfm = 1e-6;                ///< Global constraint force mixing.
   double gravity = -9.81;           ///< Gravity along world z (m/s^2).
   double surface_layer = 0.002;     ///< Allowed penetration before correction (m).

@@ -177,14 +177,14 @@ void ChainTrackModel::endStep() {
 }
 
 void ChainTrackModel::projectLoops() {
-  const bool velocities = world_.settings().chain_projection >= 2;
+  const int mode = world_.settings().chain_projection;
   for (const LoopPair& pair : pairs_) {
     for (const Loop& loop : pair.loop)
-      projectLoop(loop, velocities);
+      projectLoop(loop, mode != 3, mode >= 2);
   }
 }
 
-void ChainTrackModel::projectLoop(const Loop& loop, bool velocities) {
+void ChainTrackModel::projectLoop(const Loop& loop, bool positions, bool velocities) {
   // Work in the carrier's frame, the carrier held (it outweighs a link 30-700 times): a link
   // is (x, z, theta) there once it lies on its plane with its hinge axis along the normal.
   const Eigen::Matrix3d rc = bodyRotation(loop.carrier);
@@ -205,12 +205,14 @@ void ChainTrackModel::projectLoop(const Loop& loop, bool velocities) {
   }
   const double half_pitch = 0.5 * loop.pitch;
   // Newton on the exact constraints: a step's gaps (< 1 cm) close to 1e-7 m in 2-3 iterations.
-  const double raw_gap = projection_.projectPositions(&projected_, half_pitch, 4, 1e-7);
+  const double raw_gap = positions ? projection_.projectPositions(&projected_, half_pitch, 4, 1e-7)
+                                   : LoopProjection::maxGap(projected_, half_pitch);
   raw_hinge_ = std::max(raw_hinge_, raw_gap);
   const Eigen::Vector3d vc(dBodyGetLinearVel(loop.carrier));
   const Eigen::Vector3d wc(dBodyGetAngularVel(loop.carrier));
   if (velocities) {
     // Velocities relative to the carrier's frame, in its coordinates; theta turns about -y.
+    const double max_rate = world_.settings().chain_link_max_rate;
     projected_rates_.resize(n);
     for (size_t i = 0; i < n; ++i) {
       const dBodyID body = loop.links[i];
@@ -220,6 +222,8 @@ void ChainTrackModel::projectLoop(const Loop& loop, bool velocities) {
           rc.transpose() * (Eigen::Vector3d(dBodyGetLinearVel(body)) - vc - wc.cross(at - pc));
       const Eigen::Vector3d w = rc.transpose() * (Eigen::Vector3d(dBodyGetAngularVel(body)) - wc);
       projected_rates_[i] = Eigen::Vector3d(v.x(), v.z(), -w.y());
+      if (max_rate > 0.0)
+        projected_rates_[i].z() = std::clamp(projected_rates_[i].z(), -max_rate, max_rate);
     }
     projection_.projectVelocities(projected_, half_pitch, &projected_rates_);
   }
@@ -230,11 +234,15 @@ void ChainTrackModel::projectLoop(const Loop& loop, bool velocities) {
     Eigen::Matrix3d local;
     local << c, 0.0, s, 0.0, -1.0, 0.0, s, 0.0, -c;
     const Eigen::Matrix3d r = rc * local;
-    const Eigen::Vector3d p = pc + rc * Eigen::Vector3d(l.x, loop.plane_y, l.z);
-    dBodySetPosition(body, p.x(), p.y(), p.z());
-    const dMatrix3 m = {r(0, 0), r(0, 1), r(0, 2), 0.0,     r(1, 0), r(1, 1),
-                        r(1, 2), 0.0,     r(2, 0), r(2, 1), r(2, 2), 0.0};
-    dBodySetRotation(body, m);
+    const Eigen::Vector3d p =
+        positions ? Eigen::Vector3d(pc + rc * Eigen::Vector3d(l.x, loop.plane_y, l.z))
+                  : bodyPosition(body);
+    if (positions) {
+      dBodySetPosition(body, p.x(), p.y(), p.z());
+      const dMatrix3 m = {r(0, 0), r(0, 1), r(0, 2), 0.0,     r(1, 0), r(1, 1),
+                          r(1, 2), 0.0,     r(2, 0), r(2, 1), r(2, 2), 0.0};
+      dBodySetRotation(body, m);
+    }
     if (velocities) {
       const Eigen::Vector3d& q = projected_rates_[i];
       const Eigen::Vector3d v = vc + wc.cross(p - pc) + rc * Eigen::Vector3d(q.x(), 0.0, q.y());

@@ -32,7 +32,10 @@ void validate(const WorldSettings& s) {
   check(std::isfinite(s.erp) && s.erp > 0.0 && s.erp <= 1.0, "erp must be in (0, 1]");
   check(std::isfinite(s.chain_erp) && s.chain_erp >= 0.0 && s.chain_erp <= 1.0,
         "chain_erp must be in [0, 1] (0: erp)");
-  check(s.chain_projection >= 0 && s.chain_projection <= 2, "chain_projection must be 0, 1 or 2");
+  check(s.chain_projection >= 0 && s.chain_projection <= 3,
+        "chain_projection must be 0, 1, 2 or 3");
+  check(std::isfinite(s.chain_link_max_rate) && s.chain_link_max_rate >= 0.0,
+        "chain_link_max_rate must be >= 0");
   check(std::isfinite(s.cfm) && s.cfm >= 0.0, "cfm must be >= 0");
   check(std::isfinite(s.gravity), "gravity must be finite");
   check(std::isfinite(s.surface_layer) && s.surface_layer >= 0.0, "surface_layer must be >= 0");

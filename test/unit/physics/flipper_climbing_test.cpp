@@ -161,8 +161,9 @@ TEST(FlipperClimbing, SurfaceNotAFortyFiveDegreeRamp) {
 // The chain model (6 substeps of 20 sweeps, chain ERP 0.95) takes the step, the ramp and the
 // negatives. Known failures: on the staircase (up: x 1.62 m, down: x 1.90 m) and over the
 // 0.3 m gap (x 2.48 m) the run turns unstable (a body past HealthLimits) where the flippers
-// first carry the robot onto an edge; docs/findings.md (2026-12-16 19:15). Run with
-// --gtest_also_run_disabled_tests.
+// first carry the robot onto an edge; docs/findings.md (2026-12-16 19:15). With
+// world.chain_projection 2 the descent and the gap pass but the projection fails the rubble
+// drive earlier (2026-12-21 01:05). Run with --gtest_also_run_disabled_tests.
 TEST(FlipperClimbing, DISABLED_ChainStairsUp) {
   stairsUp(ModelType::kChain);
 }

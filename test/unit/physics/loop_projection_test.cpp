@@ -127,12 +127,14 @@ TEST(LoopProjection, VelocitiesKeepNoHingeRateAndOnlyLoseTheSeparatingPart) {
     EXPECT_LT((spin[i] - spin0[i]).norm(), 1e-10) << "link " << i;
 }
 
-// The chain model with world.chain_projection: every step ends with the hinges closed and the
-// links on their planes, and a snapshot restores the motion bitwise (the projection reads only
-// the bodies' state), in the same world and in a fresh one.
-TEST(ChainProjection, ClosesTheLoopsAndRestoresBitwise) {
+// The chain model with world.chain_projection: with positions (mode 2) every step ends with the
+// hinges closed and the links on their planes; in every mode (velocities only, a link rate cap)
+// a snapshot restores the motion bitwise (the projection reads only the bodies' state), in the
+// same world and in a fresh one.
+void expectProjectedChainRestoresBitwise(int mode, double max_rate) {
   RobotConfig robot = test::flipperRobot();
-  robot.world.chain_projection = 2;
+  robot.world.chain_projection = mode;
+  robot.world.chain_link_max_rate = max_rate;
   auto map = test::world("rubble:seed=3");
   auto make = [&] { return Simulation(map, robot.vehicle, ModelType::kChain, robot.world); };
   Simulation a = make();
@@ -142,7 +144,7 @@ TEST(ChainProjection, ClosesTheLoopsAndRestoresBitwise) {
   a.run(0.5);
   const std::vector<double> snap = a.snapshot();
   const auto& chain = dynamic_cast<const ChainTrackModel&>(a.vehicleModel());
-  auto drive = [](Simulation& sim) {
+  auto drive = [mode](Simulation& sim) {
     double worst_hinge = 0.0, worst_planar = 0.0;
     for (int i = 0; i < 50; ++i) {
       sim.step();
@@ -150,8 +152,10 @@ TEST(ChainProjection, ClosesTheLoopsAndRestoresBitwise) {
       worst_hinge = std::max(worst_hinge, h.max_hinge_error);
       worst_planar = std::max(worst_planar, h.max_planar_error);
     }
-    EXPECT_LT(worst_hinge, 1e-5);
-    EXPECT_LT(worst_planar, 1e-9);
+    if (mode != 3) {
+      EXPECT_LT(worst_hinge, 1e-5) << "mode " << mode;
+      EXPECT_LT(worst_planar, 1e-9) << "mode " << mode;
+    }
     return sim.snapshot();
   };
   const std::vector<double> first = drive(a);
@@ -162,8 +166,19 @@ TEST(ChainProjection, ClosesTheLoopsAndRestoresBitwise) {
   fresh.restore(snap.data());
   const std::vector<double> other = drive(fresh);
   ASSERT_EQ(first.size(), again.size());
-  EXPECT_EQ(0, std::memcmp(first.data(), again.data(), first.size() * sizeof(double)));
-  EXPECT_EQ(0, std::memcmp(first.data(), other.data(), first.size() * sizeof(double)));
+  EXPECT_EQ(0, std::memcmp(first.data(), again.data(), first.size() * sizeof(double)))
+      << "mode " << mode;
+  EXPECT_EQ(0, std::memcmp(first.data(), other.data(), first.size() * sizeof(double)))
+      << "mode " << mode;
+}
+
+TEST(ChainProjection, ClosesTheLoopsAndRestoresBitwise) {
+  expectProjectedChainRestoresBitwise(2, 0.0);
+}
+
+TEST(ChainProjection, VelocitiesOnlyAndRateCapRestoreBitwise) {
+  expectProjectedChainRestoresBitwise(3, 0.0);
+  expectProjectedChainRestoresBitwise(2, 60.0);
 }
 
 }  // namespace
