@@ -41,6 +41,8 @@ flippers:
 # (test/unit/physics/flipper_climbing_test):
 limits:
   max_step: 0.25             # climbs a 0.25 m step head-on, not a 0.5 m one
+  max_gap: 0.55              # longest edge over a gap: crosses 0.5 m with the flippers out
+                             # (0.6 m only with them raised), at 0.05 m voxels an edge of 0.55
   max_slope_deg: 40.0        # ramp 30 deg yes, 45 no; the 31 deg flight's fitted tilt reaches 36
   max_stairs_slope_deg: 40.0 # 0.17 / 0.28 m stairs (31 deg) up and down
 

@@ -23,6 +23,7 @@ track:
 # set here in full (its URDF's outer extent is 0.73 x 0.58 m, 0.39 m high).
 limits:
   max_step: 0.2              # highest step between neighbouring surface points
+  max_gap: 0.4               # longest edge over a hole (scan holes, gaps) the graph bridges
   max_slope_deg: 35.0        # steepest smooth terrain (normal tilt)
   max_stairs_slope_deg: 28.0 # steepest flight: 0.12 / 0.30 m stairs (fits <= 24 deg) yes,
                              # 0.17 / 0.28 m (fits 29-36 deg) no

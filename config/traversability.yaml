@@ -29,7 +29,6 @@ traversability:
 
   # Graph: horizontal neighbour radius in voxels (2.3 -> 16-connected).
   edge_radius_voxels: 2.3
-  max_gap: 0.4               # longest scan hole an edge may bridge
   gap_weight: 0.5            # extra relative cost of bridging a hole
 
   # Lookup and goal.

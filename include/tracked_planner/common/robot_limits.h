@@ -17,6 +17,9 @@ struct RobotLimits {
   double max_stairs_slope_deg = 28.0;
   /// @brief Highest step it climbs (or descends) between neighbouring surface points.
   double max_step = 0.2;
+  /// @brief Longest graph edge over columns without surface on its level (a gap, a trench,
+  /// a scan hole): the robot drives across a gap this long less one voxel.
+  double max_gap = 0.4;
   /// @brief Free height the body needs above the contact surface.
   double min_clearance = 0.5;
   /// @brief Footprint length (along the tracks).

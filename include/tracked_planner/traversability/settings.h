@@ -23,6 +23,9 @@ struct TraversabilitySettings {
   double max_stairs_slope_deg = RobotLimits{}.max_stairs_slope_deg;
   /// @brief Highest step the tracks can climb (or descend) between neighbouring points.
   double max_step = RobotLimits{}.max_step;
+  /// @brief Longest hole (m) an edge may bridge: an edge goes to the first column along its
+  /// direction with surface on the same level, if that is at most this far.
+  double max_gap = RobotLimits{}.max_gap;
   /// @brief Free height the body needs above the contact surface.
   double min_clearance = RobotLimits{}.min_clearance;
   /// @brief Footprint length (along the tracks).
@@ -78,9 +81,6 @@ struct TraversabilitySettings {
   /// Directions are primitive offsets within this radius.
   double edge_radius_voxels = 2.3;
 
-  /// @brief Longest scan hole (m) an edge may bridge: an edge goes to the first column along
-  /// its direction with surface on the same level, if that is at most this far.
-  double max_gap = 0.4;
   /// @brief Extra relative cost of an edge across a hole (unknown terrain).
   double gap_weight = 0.5;
 

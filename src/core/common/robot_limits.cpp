@@ -27,6 +27,7 @@ void validate(const RobotLimits& l, const char* origin) {
   checkRange(origin, "max_slope_deg", l.max_slope_deg, 1.0, 89.0);
   checkRange(origin, "max_stairs_slope_deg", l.max_stairs_slope_deg, 1.0, 89.0);
   checkRange(origin, "max_step", l.max_step, 0.0, 5.0);
+  checkRange(origin, "max_gap", l.max_gap, 0.0, 5.0);
   checkRange(origin, "min_clearance", l.min_clearance, 0.01, 10.0);
   checkRange(origin, "footprint_length", l.footprint_length, 0.01, 20.0);
   checkRange(origin, "footprint_width", l.footprint_width, 0.01, 20.0);

@@ -130,6 +130,7 @@ const YamlFields<LimitsYaml>& limitsFields() {
   static const YamlFields<L> table = [] {
     YamlFields<L> f;
     f.add("max_step", [](const YAML::Node& v, L& l) { l.capabilities.max_step = v.as<double>(); });
+    f.add("max_gap", [](const YAML::Node& v, L& l) { l.capabilities.max_gap = v.as<double>(); });
     f.add("max_slope_deg",
           [](const YAML::Node& v, L& l) { l.capabilities.max_slope_deg = v.as<double>(); });
     f.add("max_stairs_slope_deg",

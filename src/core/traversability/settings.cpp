@@ -28,7 +28,6 @@ const YamlFields<TraversabilitySettings>& fields() {
     f.add("clearance_weight", &S::clearance_weight, 0.0, 1e3);
     f.add("proximity_weight", &S::proximity_weight, 0.0, 1e3);
     f.add("edge_radius_voxels", &S::edge_radius_voxels, 1.0, 10.0);
-    f.add("max_gap", &S::max_gap, 0.0, 5.0);
     f.add("gap_weight", &S::gap_weight, 0.0, 1e3);
     f.add("lookup_max_distance", &S::lookup_max_distance, 1e-3, 100.0);
     f.add("goal_snap_tolerance", &S::goal_snap_tolerance, 1e-3, 100.0);
@@ -51,8 +50,8 @@ void rejectRobotLimits(const YAML::Node& node, const std::string& section,
                        const std::string& origin) {
   if (!node.IsMap()) return;  // the table reports it
   for (const char* key :
-       {"max_slope_deg", "max_stairs_slope_deg", "max_step", "min_clearance", "footprint_length",
-        "footprint_width", "underbody_clearance", "underbody_radius"}) {
+       {"max_slope_deg", "max_stairs_slope_deg", "max_step", "max_gap", "min_clearance",
+        "footprint_length", "footprint_width", "underbody_clearance", "underbody_radius"}) {
     if (node[key]) {
       throw Error(Status::kInvalidInput, origin + ": " + qualifiedKey(section, key) +
                                              " is a robot limit: set limits." + key +
@@ -92,6 +91,7 @@ TraversabilitySettings withRobotLimits(TraversabilitySettings s, const RobotLimi
   s.max_slope_deg = limits.max_slope_deg;
   s.max_stairs_slope_deg = limits.max_stairs_slope_deg;
   s.max_step = limits.max_step;
+  s.max_gap = limits.max_gap;
   s.min_clearance = limits.min_clearance;
   s.footprint_length = limits.footprint_length;
   s.footprint_width = limits.footprint_width;
@@ -106,6 +106,7 @@ RobotLimits robotLimits(const TraversabilitySettings& s) {
   l.max_slope_deg = s.max_slope_deg;
   l.max_stairs_slope_deg = s.max_stairs_slope_deg;
   l.max_step = s.max_step;
+  l.max_gap = s.max_gap;
   l.min_clearance = s.min_clearance;
   l.footprint_length = s.footprint_length;
   l.footprint_width = s.footprint_width;

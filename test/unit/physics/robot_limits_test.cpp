@@ -28,6 +28,7 @@ TEST(RobotLimits, DefaultRobotDerivesItsGeometryFromTheUrdf) {
   EXPECT_NEAR(l.underbody_radius, 0.2693, 1e-3);
   // What it climbs in flipper_climbing_test.cpp.
   EXPECT_EQ(l.max_step, 0.25);
+  EXPECT_EQ(l.max_gap, 0.55);  // crosses 0.5 m (flipper_planning_test.cpp)
   EXPECT_EQ(l.max_slope_deg, 40.0);
   EXPECT_EQ(l.max_stairs_slope_deg, 40.0);
 }
@@ -39,6 +40,7 @@ TEST(RobotLimits, FlipperlessRobotKeepsTheGraphsLimits) {
   EXPECT_EQ(l.footprint_width, d.footprint_width);
   EXPECT_EQ(l.min_clearance, d.min_clearance);
   EXPECT_EQ(l.max_step, d.max_step);
+  EXPECT_EQ(l.max_gap, d.max_gap);
   EXPECT_EQ(l.max_slope_deg, d.max_slope_deg);
   EXPECT_EQ(l.max_stairs_slope_deg, d.max_stairs_slope_deg);
   EXPECT_EQ(l.underbody_clearance, 0.0);  // its YAML switches the underbody check off

@@ -182,6 +182,19 @@ TEST(FlipperPlanning, StandardStairsUpAndDownAStepAndAGapAreSolvedAndValidated) 
   }
 }
 
+// What the graph bridges the robot drives across: a 0.5 m gap, the widest its max_gap spans at
+// 0.05 m voxels, is planned, exactly and validated.
+TEST(FlipperPlanning, TheWidestGapTheGraphBridgesIsCrossed) {
+  LoadedScenario sc;
+  const terrain::BuiltinWorld world = terrain::makeBuiltinWorld("gap:w=0.5", 0.05);
+  sc.map = world.tree;
+  sc.scenario.start = world.start;
+  sc.scenario.goal = world.goal;
+  const PlanResult result = planScenario(sc, test::shippedRobot(), 1);
+  ASSERT_EQ(result.status, Status::kExactSolution) << result.message;
+  EXPECT_TRUE(result.validated) << result.message;
+}
+
 // The flipper-less robot keeps planning what it planned before.
 TEST(FlipperPlanning, TheFlipperlessRobotStillPlansALowStep) {
   LoadedScenario sc;

@@ -62,13 +62,14 @@ TEST(RobotLimits, FlipperRobotClimbsTheStandardFlight) {
 }
 
 TEST(RobotLimits, FlipperRobotClimbsAQuarterMetreStepAndCrossesAGap) {
-  for (const char* spec : {"step:h=0.25", "gap:w=0.3"}) {
+  for (const char* spec : {"step:h=0.25", "gap:w=0.3", "gap:w=0.5"}) {
     const Query q = query(spec, flipperRobot());
     ASSERT_TRUE(std::isfinite(q.h_start)) << spec;
     for (size_t i = 1; i < q.along.size(); ++i)
       EXPECT_LT(q.along[i], q.along[i - 1]) << spec << " x = " << i + 1;
   }
-  // Not a half-metre step, nor a gap wider than max_gap (0.4 m).
+  // Not a half-metre step, nor a gap the robot crosses only with its flippers raised (max_gap
+  // 0.55 m: a 0.5 m gap at 0.05 m voxels).
   EXPECT_TRUE(std::isinf(query("step:h=0.5", flipperRobot()).h_start));
   EXPECT_TRUE(std::isinf(query("gap:w=0.6", flipperRobot()).h_start));
 }

@@ -33,17 +33,18 @@ TEST(TraversabilitySettings, YamlOverridesAndRejects) {
   auto parse = [](const std::string& text) {
     return traversabilitySettingsFromYaml(YAML::Load(text));
   };
-  const auto s = parse("max_gap: 0.3\nunknown_is_free: false\nmin_normal_neighbours: 6");
-  EXPECT_EQ(s.max_gap, 0.3);
+  const auto s = parse("gap_weight: 0.3\nunknown_is_free: false\nmin_normal_neighbours: 6");
+  EXPECT_EQ(s.gap_weight, 0.3);
   EXPECT_FALSE(s.unknown_is_free);
   EXPECT_EQ(s.min_normal_neighbours, 6);
-  EXPECT_THROW(parse("max_gap: -1"), Error);
-  EXPECT_THROW(parse("max_gap: .nan"), Error);
+  EXPECT_THROW(parse("gap_weight: -1"), Error);
+  EXPECT_THROW(parse("gap_weight: .nan"), Error);
   EXPECT_THROW(parse("flat_slope_deg: 95"), Error);
   EXPECT_THROW(parse("no_such_key: 1"), Error);
-  EXPECT_THROW(parse("max_gap: abc"), Error);
+  EXPECT_THROW(parse("gap_weight: abc"), Error);
   EXPECT_THROW(parse("preferred_clearance: 0.3"), Error);  // below min_clearance
   EXPECT_THROW(parse("max_step: 0.1"), Error);             // a robot limit
+  EXPECT_THROW(parse("max_gap: 0.3"), Error);              // a robot limit
   EXPECT_THROW(parse("[1, 2]"), Error);
   try {
     parse("normal_radius: 0");

@@ -11,6 +11,7 @@ namespace tracked_planner::traversability::test {
 inline RobotLimits flipperRobot() {
   RobotLimits l;
   l.max_step = 0.25;
+  l.max_gap = 0.55;
   l.max_slope_deg = 40.0;
   l.max_stairs_slope_deg = 40.0;
   l.footprint_length = 1.2011;
