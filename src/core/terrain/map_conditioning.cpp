@@ -356,6 +356,93 @@ bool fillHoles(ColumnRuns* map, const ColumnRuns& raw, const HoleRule& rule, int
   return true;
 }
 
+// Drops floating clusters: 26-connected sets of at most max_cells occupied cells whose runs
+// stand gap_cells or more above the run below them, that touch no column's lowest run (nor a
+// run resting on the one below) and have nothing from two to free_cells cells above their runs
+// in the 3 x 3 columns around them. Decided on `in` as it is (a cluster's fate does not depend
+// on the order of the columns); a flood stops as soon as its cluster proves too large or
+// grounded, so the work is bounded by max_cells per run above another.
+ColumnRuns dropFloating(const ColumnRuns& in, int max_cells, int free_cells, int gap_cells,
+                        ConditioningReport* report) {
+  const int nx = in.sizeX(), ny = in.sizeY();
+  const std::size_t size = static_cast<std::size_t>(nx) * ny;
+  if (size == 0 || max_cells <= 0) return in;
+  const Run* base = in.runsAt(0).begin();
+  const auto total = static_cast<std::size_t>(in.runsAt(size - 1).end() - base);
+  enum : char { kUnknown = 0, kKeep, kDrop, kVisiting };
+  std::vector<char> state(total, kUnknown);
+  std::vector<std::size_t> cluster;  // global run indices of the current flood
+  std::vector<int> cluster_x, cluster_y;
+  bool any_dropped = false;
+  for (int cx = 0; cx < nx; ++cx) {
+    for (int cy = 0; cy < ny; ++cy) {
+      const ColumnRuns::Span runs = in.runsAt(static_cast<std::size_t>(cx) * ny + cy);
+      for (std::size_t r = 1; r < runs.size(); ++r) {  // a column's lowest run stands
+        const auto start = static_cast<std::size_t>(&runs[r] - base);
+        if (state[start] != kUnknown) continue;
+        if (runs[r].first - runs[r - 1].second - 1 < gap_cells) continue;  // rests on the run below
+        cluster.assign(1, start);
+        cluster_x.assign(1, cx);
+        cluster_y.assign(1, cy);
+        state[start] = kVisiting;
+        int cells = runs[r].second - runs[r].first + 1;
+        bool keep = cells > max_cells;
+        for (std::size_t k = 0; k < cluster.size() && !keep; ++k) {
+          const Run& run = base[cluster[k]];
+          const int x = cluster_x[k], y = cluster_y[k];
+          for (int dx = -1; dx <= 1 && !keep; ++dx) {
+            for (int dy = -1; dy <= 1 && !keep; ++dy) {
+              if (x + dx < 0 || x + dx >= nx || y + dy < 0 || y + dy >= ny) continue;
+              const ColumnRuns::Span col =
+                  in.runsAt(static_cast<std::size_t>(x + dx) * ny + (y + dy));
+              if (free_cells > 1 && anyCellIn(col, run.second + 2, run.second + free_cells)) {
+                keep = true;  // something above: a structure, not a return in the air
+                break;
+              }
+              for (std::size_t q = 0; q < col.size() && !keep; ++q) {
+                if (col[q].first > run.second + 1) break;
+                if (col[q].second < run.first - 1) continue;
+                const auto id = static_cast<std::size_t>(&col[q] - base);
+                if (state[id] == kVisiting) continue;
+                if (q == 0 || state[id] == kKeep ||
+                    col[q].first - col[q - 1].second - 1 < gap_cells) {
+                  keep = true;  // grounded, or part of a cluster already kept
+                  break;
+                }
+                cells += col[q].second - col[q].first + 1;
+                if (cells > max_cells) {
+                  keep = true;
+                  break;
+                }
+                state[id] = kVisiting;
+                cluster.push_back(id);
+                cluster_x.push_back(x + dx);
+                cluster_y.push_back(y + dy);
+              }
+            }
+          }
+        }
+        for (std::size_t id : cluster)
+          state[id] = keep ? kKeep : kDrop;
+        if (!keep) {
+          report->floating += static_cast<std::size_t>(cells);
+          any_dropped = true;
+        }
+      }
+    }
+  }
+  if (!any_dropped) return in;
+  RunsBuilder out(in);
+  for (std::size_t i = 0; i < size; ++i) {
+    for (const Run& run : in.runsAt(i)) {
+      if (state[static_cast<std::size_t>(&run - base)] != kDrop)
+        out.addRange(run.first, run.second);
+    }
+    out.endColumn();
+  }
+  return out.finish();
+}
+
 // Appends to add/remove the cells of column (x, y) that `after` has and `before` has not, and
 // the other way round; both sorted.
 void diffColumn(const ColumnRuns& before, const ColumnRuns& after, int x, int y,
@@ -391,6 +478,14 @@ ConditioningReport conditionMap(octomap::OcTree& tree, const ConditioningSetting
   if (!std::isfinite(settings.max_hole) || settings.max_hole < 0.0) {
     throw Error(Status::kInvalidInput, "max_hole must be finite and >= 0");
   }
+  if (!std::isfinite(settings.floating_gap) || settings.floating_gap < 0.0 ||
+      !std::isfinite(settings.floating_free_above) || settings.floating_free_above < 0.0) {
+    throw Error(Status::kInvalidInput,
+                "floating_gap and floating_free_above must be finite and >= 0");
+  }
+  if (settings.max_floating_cells < 0) {
+    throw Error(Status::kInvalidInput, "max_floating_cells must be >= 0");
+  }
   if (settings.median_passes < 1 || settings.median_passes > 10) {
     throw Error(Status::kInvalidInput, "median_passes must be 1 to 10");
   }
@@ -398,10 +493,17 @@ ConditioningReport conditionMap(octomap::OcTree& tree, const ConditioningSetting
   const ColumnRuns columns(tree);
   const double res = tree.getResolution();
   const int depth_cells = static_cast<int>(std::ceil(settings.solid_depth / res - 1e-9));
+  const auto in_cells = [res](double metres) {
+    return static_cast<int>(std::ceil(metres / res - 1e-9));
+  };
+  // Before anything else: making tops solid would join a return to the floor under it.
+  const ColumnRuns grounded =
+      dropFloating(columns, settings.max_floating_cells, in_cells(settings.floating_free_above),
+                   std::max(1, in_cells(settings.floating_gap)), &report);
   HoleRule rule;
   rule.max_cells = static_cast<int>(std::floor(settings.max_hole / res + 1e-9));
   std::vector<char> changed;  // columns whose tops changed since the last median pass
-  ColumnRuns result = cleanTops(columns, settings.drop_isolated, rule.max_cells,
+  ColumnRuns result = cleanTops(grounded, settings.drop_isolated, rule.max_cells,
                                 settings.smooth_tops, depth_cells, {}, &changed, &report);
   // Each pass fills what the last one made bridgeable, so a patch is filled from its rim in;
   // a trench wider than the max hole gives no bridge in any pass.
@@ -409,7 +511,7 @@ ConditioningReport conditionMap(octomap::OcTree& tree, const ConditioningSetting
   rule.rim_to = static_cast<int>(std::ceil(kRimDepth / res - 1e-9));
   std::vector<char> active, next;  // empty: every column
   for (int pass = 0; rule.max_cells > 0 && pass < kMaxHolePasses; ++pass) {
-    if (!fillHoles(&result, columns, rule, depth_cells, active, &next, &changed, &report)) break;
+    if (!fillHoles(&result, grounded, rule, depth_cells, active, &next, &changed, &report)) break;
     active.swap(next);
   }
   // Again on the filled map, whose holes no longer starve the median of neighbours: a top

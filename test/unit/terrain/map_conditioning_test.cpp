@@ -321,6 +321,69 @@ TEST(MapConditioning, GapsWiderThanTheMaxHoleStay) {
   }
 }
 
+// Floating returns (dust, spray, a stray two-voxel return 0.2-0.3 m above the floor, as the
+// real scan has beside its vegetation) are dropped, so neither the graph nor the physics sees
+// them; what the robot really collides with stays: a trunk standing on the floor, a branch
+// joined to it, and a roof or canopy over free space (larger than a return, whatever its
+// height). At the real scan's 0.1 m voxels.
+TEST(MapConditioning, FloatingReturnsAreDroppedAndRealObstaclesKept) {
+  octomap::OcTree tree(0.1);
+  const auto set = [&tree](int x, int y, int z) {
+    tree.setNodeValue(keyOf({x, y, z}), tree.getClampingThresMaxLog(), true);
+  };
+  const int x0 = 32768 - 20, y0 = 32768 - 20, floor_z = 32768;  // the floor's top cell
+  for (int x = x0; x < x0 + 40; ++x)
+    for (int y = y0; y < y0 + 40; ++y)
+      for (int z = floor_z - 2; z <= floor_z; ++z)
+        set(x, y, z);
+  // A stray return: three cells 0.2-0.3 m above the floor's top, free space under it (each
+  // with two neighbours, so the isolated-return rule keeps it).
+  set(x0 + 10, y0 + 10, floor_z + 3);
+  set(x0 + 11, y0 + 10, floor_z + 3);
+  set(x0 + 10, y0 + 11, floor_z + 3);
+  // A trunk, 1.5 m on the floor, with a one-cell branch beside it at 1 m.
+  for (int z = floor_z + 1; z <= floor_z + 15; ++z)
+    set(x0 + 20, y0 + 20, z);
+  set(x0 + 21, y0 + 21, floor_z + 10);
+  // A roof 0.6 m above the floor (what the 0.32 m robot drives under), 1 x 1 m.
+  for (int x = x0 + 26; x < x0 + 36; ++x)
+    for (int y = y0 + 26; y < y0 + 36; ++y)
+      set(x, y, floor_z + 6);
+  tree.updateInnerOccupancy();
+  tree.prune();
+  const auto occupied = [&tree](int x, int y, int z) {
+    const octomap::OcTreeNode* n = tree.search(keyOf({x, y, z}));
+    return n != nullptr && tree.isNodeOccupied(n);
+  };
+  const ConditioningReport report = conditionMap(tree, {});
+  EXPECT_EQ(report.floating, 3u);
+  EXPECT_FALSE(occupied(x0 + 10, y0 + 10, floor_z + 3));
+  EXPECT_FALSE(occupied(x0 + 11, y0 + 10, floor_z + 3));
+  EXPECT_FALSE(occupied(x0 + 10, y0 + 11, floor_z + 3));
+  EXPECT_FALSE(occupied(x0 + 10, y0 + 10, floor_z + 1));  // nothing left under it either
+  for (int z = floor_z + 1; z <= floor_z + 14; ++z)
+    EXPECT_TRUE(occupied(x0 + 20, y0 + 20, z)) << z;
+  EXPECT_TRUE(occupied(x0 + 21, y0 + 21, floor_z + 10));
+  for (int x = x0 + 26; x < x0 + 36; ++x)
+    for (int y = y0 + 26; y < y0 + 36; ++y)
+      EXPECT_TRUE(occupied(x, y, floor_z + 6)) << x << " " << y;
+
+  // Off, the return stays (made solid 0.2 m down as any top is).
+  octomap::OcTree kept(0.1);
+  for (int x = x0; x < x0 + 40; ++x)
+    for (int y = y0; y < y0 + 40; ++y)
+      kept.setNodeValue(keyOf({x, y, floor_z}), kept.getClampingThresMaxLog(), true);
+  kept.setNodeValue(keyOf({x0 + 10, y0 + 10, floor_z + 3}), kept.getClampingThresMaxLog(), true);
+  kept.setNodeValue(keyOf({x0 + 11, y0 + 10, floor_z + 3}), kept.getClampingThresMaxLog(), true);
+  kept.setNodeValue(keyOf({x0 + 10, y0 + 11, floor_z + 3}), kept.getClampingThresMaxLog(), true);
+  kept.updateInnerOccupancy();
+  ConditioningSettings off;
+  off.max_floating_cells = 0;
+  EXPECT_EQ(conditionMap(kept, off).floating, 0u);
+  const octomap::OcTreeNode* stray = kept.search(keyOf({x0 + 10, y0 + 10, floor_z + 3}));
+  EXPECT_TRUE(stray != nullptr && kept.isNodeOccupied(stray));
+}
+
 TEST(MapConditioning, BadSettingsAreTypedErrors) {
   octomap::OcTree tree(*loadMap("builtin:flat"));
   ConditioningSettings s;
@@ -330,6 +393,12 @@ TEST(MapConditioning, BadSettingsAreTypedErrors) {
   EXPECT_THROW(conditionMap(tree, s), Error);
   s = {};
   s.solid_depth = -1.0;
+  EXPECT_THROW(conditionMap(tree, s), Error);
+  s = {};
+  s.max_floating_cells = -1;
+  EXPECT_THROW(conditionMap(tree, s), Error);
+  s = {};
+  s.floating_gap = std::nan("");
   EXPECT_THROW(conditionMap(tree, s), Error);
 }
 
