@@ -46,6 +46,11 @@ struct TraversabilitySettings {
   /// strictest, more tolerates isolated returns (vegetation, noise) of real scans.
   int min_obstacle_voxels = 2;
 
+  /// @brief Also check the footprint rectangle (footprint_length x footprint_width) along each
+  /// edge's heading: an edge is kept only when min_obstacle_voxels body-band voxels stand in
+  /// neither end's rectangle along it (the disc above misses the footprint's front and back).
+  bool heading_footprint = true;
+
   // --- Surface extraction ---
   /// @brief Treat unknown voxels above the ground as free (builtin worlds store only occupied
   /// voxels); false demands known free space for the whole clearance.

@@ -22,6 +22,12 @@ enum class TerrainClass : uint8_t {
 const char* toString(TerrainClass c);
 
 /// @brief Per-point classification and locomotion cost.
+/// @brief Heading bins of TerrainAttributes::blocked_headings over half a turn.
+constexpr int kHeadingBins = 8;
+
+/// @brief The bin of a heading (rad; either direction of travel).
+int headingBin(double yaw);
+
 struct TerrainAttributes {
   /// @brief Class of each surface point.
   std::vector<TerrainClass> classes;
@@ -37,6 +43,11 @@ struct TerrainAttributes {
 
   /// @brief Fraction of the inscribed footprint disc's columns carrying surface near the plane.
   std::vector<float> support;
+
+  /// @brief Per point, bit k set when the footprint rectangle centred there and headed
+  /// k x 22.5 degrees (either way) holds min_obstacle_voxels voxels in the body band: the robot
+  /// can stand there, but not along that heading (kHeadingBins bins over half a turn).
+  std::vector<std::uint8_t> blocked_headings;
 
   /// @brief True when a point may carry the robot.
   bool traversable(size_t i) const { return classes[i] != TerrainClass::kObstacle; }

@@ -34,6 +34,7 @@ const YamlFields<TraversabilitySettings>& fields() {
     f.add("start_snap_tolerance", &S::start_snap_tolerance, 1e-3, 100.0);
     f.add("unknown_is_free", &S::unknown_is_free);
     f.add("min_obstacle_voxels", &S::min_obstacle_voxels);
+    f.add("heading_footprint", &S::heading_footprint);
     f.add("min_normal_neighbours", &S::min_normal_neighbours);
     return f;
   }();

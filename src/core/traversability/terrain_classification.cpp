@@ -127,6 +127,11 @@ void blockSteepStairs(const Surface& surface, const OccupancyColumns& columns,
 
 }  // namespace
 
+int headingBin(double yaw) {
+  const double half_turn = std::fmod(std::fmod(yaw, M_PI) + M_PI, M_PI);
+  return static_cast<int>(std::lround(half_turn / (M_PI / kHeadingBins))) % kHeadingBins;
+}
+
 const char* toString(TerrainClass c) {
   switch (c) {
     case TerrainClass::kFlat:
@@ -183,7 +188,22 @@ TerrainAttributes classifyTerrain(const Surface& surface, const SurfaceNormals& 
     if (o.dx % stride == 0 && o.dy % stride == 0) body_plane_offsets.push_back(o);
   }
 
+  // The footprint rectangle per heading bin, its columns nearest first.
+  const bool heading_footprint = settings.heading_footprint;
+  std::vector<std::vector<ColumnOffset>> rect_offsets(kHeadingBins);
+  for (int k = 0; k < kHeadingBins && heading_footprint; ++k) {
+    const double c = std::cos(k * M_PI / kHeadingBins), s = std::sin(k * M_PI / kHeadingBins);
+    for (const auto& o : body_offsets) {
+      const double ex = o.dx * res, ey = o.dy * res;
+      if (std::abs(c * ex + s * ey) <= 0.5 * settings.footprint_length + 1e-9 &&
+          std::abs(-s * ex + c * ey) <= 0.5 * settings.footprint_width + 1e-9) {
+        rect_offsets[k].push_back(o);
+      }
+    }
+  }
+
   TerrainAttributes a;
+  a.blocked_headings.assign(n, 0);
   a.classes.assign(n, TerrainClass::kObstacle);
   a.cost.assign(n, kInf);
   a.slope_deg.assign(n, 90.0F);
@@ -260,6 +280,21 @@ TerrainAttributes classifyTerrain(const Surface& surface, const SurfaceNormals& 
     if (underbody && underbodyBump(surface, columns, cx, cy, z, gx, gy, settings.min_clearance,
                                    body_plane_offsets, chassis_offsets) > underbody_limit + kEps) {
       continue;  // obstacle: the chassis would rest on a bump between the tracks
+    }
+    for (int k = 0; k < kHeadingBins && heading_footprint && !clear; ++k) {
+      int in_rect = 0;
+      for (const auto& o : rect_offsets[k]) {
+        if (!columns.contains(cx + o.dx, cy + o.dy)) continue;
+        const size_t col = columns.index(cx + o.dx, cy + o.dy);
+        const double plane = z + (gx * o.dx + gy * o.dy) * res;
+        in_rect += columns.countInBand(col, plane + settings.max_step + kEps,
+                                       plane + settings.min_clearance - kEps,
+                                       settings.min_obstacle_voxels - in_rect);
+        if (in_rect >= settings.min_obstacle_voxels) {
+          a.blocked_headings[i] |= static_cast<std::uint8_t>(1u << k);
+          break;
+        }
+      }
     }
     if (step > step_edge) {
       a.classes[i] = TerrainClass::kStepEdge;

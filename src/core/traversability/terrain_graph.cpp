@@ -87,6 +87,7 @@ WeightedGraph buildTerrainGraph(const Surface& surface, const TerrainAttributes&
   std::vector<double> weights;
   arcs.reserve(n * directions.size());
   weights.reserve(n * directions.size());
+  const bool headed = attributes.blocked_headings.size() == n;  // else no heading is blocked
   for (size_t u = 0; u < n; ++u) {
     if (!attributes.traversable(u)) continue;
     const int cx = static_cast<int>(surface.column[u] / ny);
@@ -94,6 +95,10 @@ WeightedGraph buildTerrainGraph(const Surface& surface, const TerrainAttributes&
     const float zu = surface.points[u].z();
     const double cu = attributes.cost[u];
     for (const auto& o : directions) {
+      const std::uint8_t bit =
+          static_cast<std::uint8_t>(1u << headingBin(std::atan2(double(o.dy), double(o.dx))));
+      // The robot does not fit along it.
+      if (headed && (attributes.blocked_headings[u] & bit)) continue;
       // March to the first column with surface on u's level; columns without it (scan holes)
       // are bridged up to max_gap unless an occupied voxel stands in the body band.
       const int steps =
@@ -108,6 +113,7 @@ WeightedGraph buildTerrainGraph(const Surface& surface, const TerrainAttributes&
         if (v != VertexNone || blocks(col, zu)) break;
       }
       if (v == VertexNone || !attributes.traversable(v)) continue;  // never jump over a point
+      if (headed && (attributes.blocked_headings[v] & bit)) continue;
       const float zv = surface.points[v].z();
       bool bridged_ok = true;
       for (int j = 1; j < k && bridged_ok; ++j) {  // the hole seen from v's level, too

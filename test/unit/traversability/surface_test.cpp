@@ -116,5 +116,33 @@ TEST(Surface, NormalsAndClassesOnARampAndAWall) {
   EXPECT_NE(a.classes[vertexAt(-1.1, 0.0)], TerrainClass::kObstacle);  // half a width away
 }
 
+// The footprint rectangle along a heading: a post 0.4-0.6 m ahead of a point is outside the
+// half-width disc (the point stays traversable) but inside the 1.2 m footprint headed at it,
+// so that heading is blocked and the one across it is not.
+TEST(Surface, AHeadingIsBlockedWhenThePostIsInItsFootprint) {
+  const double res = 0.05;
+  octomap::OcTree tree(res);
+  addGround(tree, -2.0, 2.0, -2.0, 2.0);
+  fillBox(tree, {0.4, -0.1, 0.0}, {0.6, 0.1, 0.6});  // a post (a trunk, a bush) 0.6 m tall
+  finish(tree);
+  TraversabilitySettings s;
+  s.footprint_length = 1.2;
+  s.footprint_width = 0.62;
+  const auto columns = OccupancyColumns::fromOctree(tree);
+  const Surface surface = extractSurface(tree, columns, s);
+  const SurfaceNormals normals = estimateNormals(surface, columns, s);
+  int cx = 0, cy = 0;
+  ASSERT_TRUE(columns.columnOf(0.0, 0.0, &cx, &cy));
+  const uint32_t v = surface.column_begin[columns.index(cx, cy)];
+  const TerrainAttributes a = classifyTerrain(surface, normals, columns, s);
+  EXPECT_TRUE(a.traversable(v));
+  EXPECT_TRUE(a.blocked_headings[v] & (1u << headingBin(0.0)));        // towards the post
+  EXPECT_TRUE(a.blocked_headings[v] & (1u << headingBin(M_PI)));       // backing onto it
+  EXPECT_FALSE(a.blocked_headings[v] & (1u << headingBin(M_PI / 2)));  // across it
+  EXPECT_EQ(headingBin(-M_PI / 2), headingBin(M_PI / 2));
+  s.heading_footprint = false;
+  EXPECT_EQ(classifyTerrain(surface, normals, columns, s).blocked_headings[v], 0u);
+}
+
 }  // namespace
 }  // namespace tracked_planner::traversability
