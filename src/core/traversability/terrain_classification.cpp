@@ -281,7 +281,8 @@ TerrainAttributes classifyTerrain(const Surface& surface, const SurfaceNormals& 
                                    body_plane_offsets, chassis_offsets) > underbody_limit + kEps) {
       continue;  // obstacle: the chassis would rest on a bump between the tracks
     }
-    for (int k = 0; k < kHeadingBins && heading_footprint && !clear; ++k) {
+    // The rectangles lie in the disc: without min_obstacle_voxels in it, none is blocked.
+    for (int k = 0; k < kHeadingBins && heading_footprint && obstacle < kInf; ++k) {
       int in_rect = 0;
       for (const auto& o : rect_offsets[k]) {
         if (!columns.contains(cx + o.dx, cy + o.dy)) continue;
