@@ -115,11 +115,12 @@ World realScan() {
   return {"real scan", terrain::loadMap(kRealScan, options), {10.0, -5.0, -0.3}};
 }
 
-// Issue 15's acceptance, not met: 186 of these 200 samples (93.0 %) on the real scan (about
-// 15 s). The misses are starts beside vegetation and stray voxels that the graph's body band
-// ignores but the physics collides with (2.5 %), drives that touch the chassis (2.5 %) and
-// drives that stall or roll on rough ground (2 %); docs/findings.md. 200, not the 40 below:
-// 38 of those 40 would pass 95 % by the luck of the draw.
+// Issue 15's acceptance, not met: 190 of these 200 samples (95.0 %) on the real scan (about
+// 17 s) since floating returns are dropped and edges need the footprint along them (186
+// before), but by the luck of the draw: 1 814 of 2 000 samples (90.7 %; 1 772 before). The
+// misses are drives that stall or slow on rough ground and one-voxel ledges, chassis contact,
+// and ground rising under the footprint more than the start's lift (docs/findings.md). 200,
+// not the 40 below: 38 of those 40 would pass 95 % by the luck of the draw.
 TEST(GraphAgreement, DISABLED_RealScanAgreesAtLeast95Percent) {
   if (!std::ifstream(kRealScan).good()) GTEST_SKIP() << "real scan not present at " << kRealScan;
   const AgreementReport r = runAgreement(realScan(), 200);
@@ -127,8 +128,9 @@ TEST(GraphAgreement, DISABLED_RealScanAgreesAtLeast95Percent) {
   EXPECT_GE(r.progressedFraction(), 0.95);
 }
 
-// The real scan's agreement as measured (38 of these 40 progressed, 39 placed, since the
-// underbody check and the tilted start; 30 and 37 before), so it does not get worse unnoticed.
+// The real scan's agreement as measured (38 of these 40 progressed, 40 placed, with the
+// floating returns and the heading footprint; 38 and 39 since the underbody check and the
+// tilted start, 30 and 37 before), so it does not get worse unnoticed.
 TEST(GraphAgreement, RealScanAgreementStaysAtItsMeasuredLevel) {
   if (!std::ifstream(kRealScan).good()) GTEST_SKIP() << "real scan not present at " << kRealScan;
   const AgreementReport r = runAgreement(realScan(), 40);
