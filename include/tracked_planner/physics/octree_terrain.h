@@ -65,6 +65,11 @@ class OctreeTerrain {
   /// @brief Merge neighbouring leaves of a query box that share a surface normal and a layer
   /// into one box before colliding (default off): a flat floor is then one box instead of a
   /// grid of leaves whose seams split every line contact into more, arbitrary points.
+  /// @brief Keep a voxel face whose normal disagrees with the leaf's surface normal when the
+  /// cell just outside it, where the robot touches it, is free (off: every such face is
+  /// dropped as buried). A pruned leaf's normal is taken over its whole size: under builtin
+  /// rubble the 0.2 m floor leaves' point down and their exposed tops gave no contact.
+  void setKeepExposedFaces(bool on) { keep_exposed_ = on; }
   void setMergeCoplanarLeaves(bool on) {
     merge_ = on;
     leaf_cache_.clear();
@@ -114,6 +119,7 @@ class OctreeTerrain {
       normal_cache_;  // exact: results must not depend on it
   bool shortcuts_ = true;
   bool merge_ = false;
+  bool keep_exposed_ = false;
   /// Merges touching leaves of `leaves` along x, then y (same layer, same normal).
   void mergeCoplanar(std::vector<Leaf>* leaves);
   // Per robot geom: the leaves of its last query box. The tree is const, so a list depends

@@ -44,6 +44,9 @@ struct WorldSettings {
   /// (rad/s, 0 = no cap). Wrapping the smallest wheel (0.04 m) at full speed (1 m/s) is
   /// 25 rad/s; contacts squeezing a 0.04 kg link flick it to hundreds.
   double chain_link_max_rate = 0.0;
+  /// Terrain contacts keep exposed voxel faces of pruned leaves (OctreeTerrain::
+  /// setKeepExposedFaces); off reproduces the former contacts bitwise.
+  bool terrain_exposed_faces = false;
   double cfm = 1e-6;                ///< Global constraint force mixing.
   double gravity = -9.81;           ///< Gravity along world z (m/s^2).
   double surface_layer = 0.002;     ///< Allowed penetration before correction (m).

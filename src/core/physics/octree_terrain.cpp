@@ -417,7 +417,24 @@ int OctreeTerrain::collide(dGeomID other, int max_contacts, dContactGeom* contac
           (!alignedWithAny(face, world_axes) || (box_other && alignedWithAny(face, axes)));
       if (surface.squaredNorm() > 0.0) {
         const double agree = surface.dot(face);
-        if (agree <= 0.05) continue;  // a face inside the solid or against the surface: drop
+        if (agree <= 0.05) {
+          // A face inside the solid or against the surface: drop it, unless it is a voxel face
+          // whose cell just outside is free where the robot touches it. A big (pruned) leaf's
+          // normal is taken over its whole size and can point away from its exposed faces.
+          int axis = -1;
+          for (int k = 0; k < 3; ++k) {
+            if (std::abs(face[k]) > 0.9999) axis = k;
+          }
+          if (!keep_exposed_ || axis < 0) continue;
+          Eigen::Vector3d out(g.pos[0], g.pos[1], g.pos[2]);
+          out[axis] = c[axis] + face[axis] * (leaf.half[axis] + 0.5 * tree_->getResolution());
+          if (occupied(out)) continue;
+          g.g1 = geom_;
+          g.g2 = other;
+          g.side1 = -1;
+          buffer_.push_back(g);
+          continue;
+        }
         if (!robot_face) {
           // A voxel face or edge: use the surface it samples (a ramp, not a staircase).
           g.normal[0] = -surface.x();

@@ -27,31 +27,41 @@ int collideAt(OctreeTerrain& terrain, dGeomID probe, double x, double y, double 
                   sizeof(dContactGeom));
 }
 
-// Known failure (docs/findings.md, 2026-12-21 01:20): on builtin rubble the floor between the
-// blocks (z < 0, x >= 2 m) gives a link-sized box sunk 1-4 cm into it no contact at all, while
-// the same box on the plain floor at x 1.5 m gets its +z contacts. Chain wheels and links fall
-// through there: every failure of the ten-minute rubble drive with a flipper wheel inside the
-// terrain (shipped code at 258.87 s, projected variants at 51-111 s) sits on such a spot.
-// Run with --gtest_also_run_disabled_tests.
-TEST(OctreeTerrain, DISABLED_RubbleFloorBetweenTheBlocksHasContacts) {
+// On builtin rubble the floor between the blocks (z < 0, x >= 2 m) is pruned into 0.2 m leaves
+// whose surface normal points down: by default (the former contacts) a link-sized box sunk
+// 1.25 cm into it gets no contact at all, and chain wheels and links fell through there (the
+// shipped chain's ten-minute drive at 258.87 s; docs/findings.md, 2026-12-21 01:20). With
+// setKeepExposedFaces() the exposed top face answers, as on the plain floor at x 1.5 m.
+int upwardContactsAt(OctreeTerrain& terrain, dGeomID link, double x, double y) {
+  std::vector<dContactGeom> contacts(8);
+  dGeomSetPosition(link, x, y, 0.005);
+  const int n = dCollide(link, terrain.geom(), static_cast<int>(contacts.size()), contacts.data(),
+                         sizeof(dContactGeom));
+  int up = 0;
+  for (int c = 0; c < n; ++c)
+    up += contacts[c].normal[2] > 0.7 ? 1 : 0;
+  return up;
+}
+
+TEST(OctreeTerrain, RubbleFloorBetweenTheBlocksHasContactsWithExposedFaces) {
   ensureOdeThread();
   OctreeTerrain terrain(test::world("rubble"), nullptr);
   terrain.setMaxContacts(4);
   dGeomID link = dCreateBox(nullptr, 0.04, 0.05, 0.035);
-  std::vector<dContactGeom> contacts(8);
-  // Where the drive's flipper wheels went in, and a plain-floor control.
-  for (const auto& [x, y] : {std::pair{1.5, 0.0}, std::pair{2.03, -0.31}, std::pair{2.105, -0.27},
-                             std::pair{2.24, -0.93}, std::pair{3.265, -0.30}}) {
+  EXPECT_GT(upwardContactsAt(terrain, link, 1.5, 0.0), 0);  // plain floor
+  // Where the drive's flipper wheels went in.
+  const std::pair<double, double> holes[] = {
+      {2.03, -0.31}, {2.105, -0.27}, {2.24, -0.93}, {3.265, -0.30}};
+  for (const auto& [x, y] : holes) {
     ASSERT_TRUE(terrain.occupied({x, y, -0.01})) << x << ", " << y;
     ASSERT_FALSE(terrain.occupied({x, y, 0.02})) << x << ", " << y;
-    dGeomSetPosition(link, x, y, 0.005);  // 1.25 cm into the floor
-    const int n = dCollide(link, terrain.geom(), static_cast<int>(contacts.size()), contacts.data(),
-                           sizeof(dContactGeom));
-    bool up = false;
-    for (int c = 0; c < n; ++c)
-      up = up || contacts[c].normal[2] > 0.7;
-    EXPECT_TRUE(up) << "no upward floor contact at " << x << ", " << y << " (" << n << " contacts)";
+    EXPECT_EQ(upwardContactsAt(terrain, link, x, y), 0) << "former contacts at " << x << ", " << y;
   }
+  terrain.setKeepExposedFaces(true);
+  EXPECT_GT(upwardContactsAt(terrain, link, 1.5, 0.0), 0);
+  for (const auto& [x, y] : holes)
+    EXPECT_GT(upwardContactsAt(terrain, link, x, y), 0)
+        << "no upward contact at " << x << ", " << y;
   dGeomDestroy(link);
 }
 
