@@ -115,12 +115,11 @@ World realScan() {
   return {"real scan", terrain::loadMap(kRealScan, options), {10.0, -5.0, -0.3}};
 }
 
-// Issue 15's acceptance, not met: 190 of these 200 samples (95.0 %) on the real scan (about
-// 17 s) since floating returns are dropped and edges need the footprint along them (186
-// before), but by the luck of the draw: 1 814 of 2 000 samples (90.7 %; 1 772 before). The
-// misses are drives that stall or slow on rough ground and one-voxel ledges, chassis contact,
-// and ground rising under the footprint more than the start's lift (docs/findings.md). 200,
-// not the 40 below: 38 of those 40 would pass 95 % by the luck of the draw.
+// Issue 15's acceptance, not met: 185 of these 200 samples (92.5 %) on the real scan (about
+// 17 s) with floating returns dropped, 190 with the heading footprint (off by default), but
+// over 2 000 samples 90.7 % with it (1 772, 88.6 %, before both rules). The misses are drives
+// that stall or slow on rough ground and one-voxel ledges, chassis contact, and ground rising
+// under the footprint more than the start's lift (docs/findings.md).
 TEST(GraphAgreement, DISABLED_RealScanAgreesAtLeast95Percent) {
   if (!std::ifstream(kRealScan).good()) GTEST_SKIP() << "real scan not present at " << kRealScan;
   const AgreementReport r = runAgreement(realScan(), 200);
@@ -128,15 +127,16 @@ TEST(GraphAgreement, DISABLED_RealScanAgreesAtLeast95Percent) {
   EXPECT_GE(r.progressedFraction(), 0.95);
 }
 
-// The real scan's agreement as measured (38 of these 40 progressed, 40 placed, with the
-// floating returns and the heading footprint; 38 and 39 since the underbody check and the
-// tilted start, 30 and 37 before), so it does not get worse unnoticed.
+// The real scan's agreement at its measured level, about 90 % over 800-2 000 samples (36 of
+// these 40 progressed, 39 placed, with the floating returns; 38 and 40 with the heading
+// footprint; 30 and 37 before the underbody check and the tilted start), so it does not get
+// worse unnoticed. The bound sits two draws' noise (2 x 4.7 % at 40) below the level.
 TEST(GraphAgreement, RealScanAgreementStaysAtItsMeasuredLevel) {
   if (!std::ifstream(kRealScan).good()) GTEST_SKIP() << "real scan not present at " << kRealScan;
   const AgreementReport r = runAgreement(realScan(), 40);
   EXPECT_EQ(r.samples, 40u);
-  EXPECT_GE(r.placedFraction(), 0.975);
-  EXPECT_GE(r.progressedFraction(), 0.95);
+  EXPECT_GE(r.placedFraction(), 0.95);
+  EXPECT_GE(r.progressedFraction(), 0.8);
 }
 
 }  // namespace

@@ -126,6 +126,7 @@ TEST(Surface, AHeadingIsBlockedWhenThePostIsInItsFootprint) {
   fillBox(tree, {0.4, -0.1, 0.0}, {0.6, 0.1, 0.6});  // a post (a trunk, a bush) 0.6 m tall
   finish(tree);
   TraversabilitySettings s;
+  s.heading_footprint = true;
   s.footprint_length = 1.2;
   s.footprint_width = 0.62;
   const auto columns = OccupancyColumns::fromOctree(tree);
