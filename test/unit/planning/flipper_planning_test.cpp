@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <set>
+#include <string>
 
 #include <ompl/base/ScopedState.h>
 
@@ -169,6 +170,16 @@ PlanResult planScenario(const LoadedScenario& sc, const physics::RobotConfig& ro
   return planner.plan(r);
 }
 
+// A builtin world from its start to its goal at 0.05 m (seed 1).
+PlanResult planBuiltin(const std::string& spec, const physics::RobotConfig& robot) {
+  LoadedScenario sc;
+  const terrain::BuiltinWorld world = terrain::makeBuiltinWorld(spec, 0.05);
+  sc.map = world.tree;
+  sc.scenario.start = world.start;
+  sc.scenario.goal = world.goal;
+  return planScenario(sc, robot, 1);
+}
+
 // Issue 17's acceptance: the flippered robot plans up and down the standard stairs, onto the
 // 0.25 m step and across the 0.3 m gap, exactly and validated, within the time limit (seed 1;
 // make bench-planner runs 20 seeds of each).
@@ -185,24 +196,14 @@ TEST(FlipperPlanning, StandardStairsUpAndDownAStepAndAGapAreSolvedAndValidated) 
 // What the graph bridges the robot drives across: a 0.5 m gap, the widest its max_gap spans at
 // 0.05 m voxels, is planned, exactly and validated.
 TEST(FlipperPlanning, TheWidestGapTheGraphBridgesIsCrossed) {
-  LoadedScenario sc;
-  const terrain::BuiltinWorld world = terrain::makeBuiltinWorld("gap:w=0.5", 0.05);
-  sc.map = world.tree;
-  sc.scenario.start = world.start;
-  sc.scenario.goal = world.goal;
-  const PlanResult result = planScenario(sc, test::shippedRobot(), 1);
+  const PlanResult result = planBuiltin("gap:w=0.5", test::shippedRobot());
   ASSERT_EQ(result.status, Status::kExactSolution) << result.message;
   EXPECT_TRUE(result.validated) << result.message;
 }
 
 // The flipper-less robot keeps planning what it planned before.
 TEST(FlipperPlanning, TheFlipperlessRobotStillPlansALowStep) {
-  LoadedScenario sc;
-  const terrain::BuiltinWorld world = terrain::makeBuiltinWorld("step:h=0.10", 0.05);
-  sc.map = world.tree;
-  sc.scenario.start = world.start;
-  sc.scenario.goal = world.goal;
-  const PlanResult result = planScenario(sc, flipperless(), 1);
+  const PlanResult result = planBuiltin("step:h=0.10", flipperless());
   ASSERT_EQ(result.status, Status::kExactSolution) << result.message;
   EXPECT_TRUE(result.validated) << result.message;
 }
