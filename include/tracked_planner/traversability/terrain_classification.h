@@ -21,13 +21,13 @@ enum class TerrainClass : uint8_t {
 /// @brief Contract word of a class ("flat", "slope", "step_edge", "obstacle").
 const char* toString(TerrainClass c);
 
-/// @brief Per-point classification and locomotion cost.
 /// @brief Heading bins of TerrainAttributes::blocked_headings over half a turn.
 constexpr int kHeadingBins = 8;
 
 /// @brief The bin of a heading (rad; either direction of travel).
 int headingBin(double yaw);
 
+/// @brief Per-point classification and locomotion cost.
 struct TerrainAttributes {
   /// @brief Class of each surface point.
   std::vector<TerrainClass> classes;

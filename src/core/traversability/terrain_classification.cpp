@@ -223,25 +223,27 @@ TerrainAttributes classifyTerrain(const Surface& surface, const SurfaceNormals& 
     const int cy = static_cast<int>(surface.column[i] % ny);
     const double z = surface.points[i].z();
 
-    // Distance at which the body band holds min_obstacle_voxels voxels: isolated returns
-    // (vegetation, noise) below that count do not block.
-    double obstacle = kInf;
-    int found = 0;
+    // The first of `offsets` (in their order) by which the body band over the local plane
+    // holds min_obstacle_voxels voxels, or null: isolated returns (vegetation, noise) below
+    // that count do not block.
+    const auto blockingOffset = [&](const std::vector<ColumnOffset>& offsets) {
+      int found = 0;
+      for (const auto& o : offsets) {
+        if (!columns.contains(cx + o.dx, cy + o.dy)) continue;
+        const size_t col = columns.index(cx + o.dx, cy + o.dy);
+        const double plane = z + (gx * o.dx + gy * o.dy) * res;
+        found += columns.countInBand(col, plane + settings.max_step + kEps,
+                                     plane + settings.min_clearance - kEps,
+                                     settings.min_obstacle_voxels - found);
+        if (found >= settings.min_obstacle_voxels) return &o;
+      }
+      return static_cast<const ColumnOffset*>(nullptr);
+    };
     // The plane is at least z - |g| r_soft over the disc: nothing above that plus max_step?
     const double lowest_band = z - std::hypot(gx, gy) * r_soft + settings.max_step + kEps;
     const bool clear = max_top[surface.column[i]] <= lowest_band;
-    for (const auto& o : clear ? no_offsets : body_offsets) {
-      if (!columns.contains(cx + o.dx, cy + o.dy)) continue;
-      const size_t col = columns.index(cx + o.dx, cy + o.dy);
-      const double plane = z + (gx * o.dx + gy * o.dy) * res;
-      found += columns.countInBand(col, plane + settings.max_step + kEps,
-                                   plane + settings.min_clearance - kEps,
-                                   settings.min_obstacle_voxels - found);
-      if (found >= settings.min_obstacle_voxels) {
-        obstacle = o.distance;
-        break;
-      }
-    }
+    const ColumnOffset* nearest = clear ? nullptr : blockingOffset(body_offsets);
+    const double obstacle = nearest ? nearest->distance : kInf;
     a.obstacle_distance[i] = static_cast<float>(obstacle);
 
     // Support: columns under the inscribed footprint with surface on (about) the same plane.
@@ -283,18 +285,8 @@ TerrainAttributes classifyTerrain(const Surface& surface, const SurfaceNormals& 
     }
     // The rectangles lie in the disc: without min_obstacle_voxels in it, none is blocked.
     for (int k = 0; k < kHeadingBins && heading_footprint && obstacle < kInf; ++k) {
-      int in_rect = 0;
-      for (const auto& o : rect_offsets[k]) {
-        if (!columns.contains(cx + o.dx, cy + o.dy)) continue;
-        const size_t col = columns.index(cx + o.dx, cy + o.dy);
-        const double plane = z + (gx * o.dx + gy * o.dy) * res;
-        in_rect += columns.countInBand(col, plane + settings.max_step + kEps,
-                                       plane + settings.min_clearance - kEps,
-                                       settings.min_obstacle_voxels - in_rect);
-        if (in_rect >= settings.min_obstacle_voxels) {
-          a.blocked_headings[i] |= static_cast<std::uint8_t>(1u << k);
-          break;
-        }
+      if (blockingOffset(rect_offsets[k])) {
+        a.blocked_headings[i] |= static_cast<std::uint8_t>(1u << k);
       }
     }
     if (step > step_edge) {

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <numeric>
 
 #include "tracked_planner/common/status.h"
@@ -88,15 +89,20 @@ WeightedGraph buildTerrainGraph(const Surface& surface, const TerrainAttributes&
   arcs.reserve(n * directions.size());
   weights.reserve(n * directions.size());
   const bool headed = attributes.blocked_headings.size() == n;  // else no heading is blocked
+  std::vector<std::uint8_t> heading_bits;  // per direction, its bit in blocked_headings
+  for (const auto& o : directions) {
+    heading_bits.push_back(
+        static_cast<std::uint8_t>(1u << headingBin(std::atan2(double(o.dy), double(o.dx)))));
+  }
   for (size_t u = 0; u < n; ++u) {
     if (!attributes.traversable(u)) continue;
     const int cx = static_cast<int>(surface.column[u] / ny);
     const int cy = static_cast<int>(surface.column[u] % ny);
     const float zu = surface.points[u].z();
     const double cu = attributes.cost[u];
-    for (const auto& o : directions) {
-      const std::uint8_t bit =
-          static_cast<std::uint8_t>(1u << headingBin(std::atan2(double(o.dy), double(o.dx))));
+    for (std::size_t d = 0; d < directions.size(); ++d) {
+      const auto& o = directions[d];
+      const std::uint8_t bit = heading_bits[d];
       // The robot does not fit along it.
       if (headed && (attributes.blocked_headings[u] & bit)) continue;
       // March to the first column with surface on u's level; columns without it (scan holes)
