@@ -492,23 +492,23 @@ ConditioningReport conditionMap(octomap::OcTree& tree, const ConditioningSetting
   ConditioningReport report;
   const ColumnRuns columns(tree);
   const double res = tree.getResolution();
-  const int depth_cells = static_cast<int>(std::ceil(settings.solid_depth / res - 1e-9));
   const auto in_cells = [res](double metres) {
     return static_cast<int>(std::ceil(metres / res - 1e-9));
   };
+  const int depth_cells = in_cells(settings.solid_depth);
+  HoleRule rule;
+  rule.max_cells = static_cast<int>(std::floor(settings.max_hole / res + 1e-9));
+  rule.rim_from = in_cells(kRimFrom) + 1;
+  rule.rim_to = in_cells(kRimDepth);
   // Before anything else: making tops solid would join a return to the floor under it.
   const ColumnRuns grounded =
       dropFloating(columns, settings.max_floating_cells, in_cells(settings.floating_free_above),
                    std::max(1, in_cells(settings.floating_gap)), &report);
-  HoleRule rule;
-  rule.max_cells = static_cast<int>(std::floor(settings.max_hole / res + 1e-9));
   std::vector<char> changed;  // columns whose tops changed since the last median pass
   ColumnRuns result = cleanTops(grounded, settings.drop_isolated, rule.max_cells,
                                 settings.smooth_tops, depth_cells, {}, &changed, &report);
   // Each pass fills what the last one made bridgeable, so a patch is filled from its rim in;
   // a trench wider than the max hole gives no bridge in any pass.
-  rule.rim_from = static_cast<int>(std::ceil(kRimFrom / res - 1e-9)) + 1;
-  rule.rim_to = static_cast<int>(std::ceil(kRimDepth / res - 1e-9));
   std::vector<char> active, next;  // empty: every column
   for (int pass = 0; rule.max_cells > 0 && pass < kMaxHolePasses; ++pass) {
     if (!fillHoles(&result, grounded, rule, depth_cells, active, &next, &changed, &report)) break;
