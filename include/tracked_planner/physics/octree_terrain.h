@@ -70,6 +70,10 @@ class OctreeTerrain {
   /// dropped as buried). A pruned leaf's normal is taken over its whole size: under builtin
   /// rubble the 0.2 m floor leaves' point down and their exposed tops gave no contact.
   void setKeepExposedFaces(bool on) { keep_exposed_ = on; }
+  /// @brief Take a contact's normal on a pruned leaf from the finest cell under the contact
+  /// point (off: from the leaf over its own size). A 0.2 m floor leaf beside a scan's hole or
+  /// under rubble blocks has a gradient over 0.2 m cells that points sideways or down.
+  void setFineLeafNormals(bool on) { fine_normals_ = on; }
   void setMergeCoplanarLeaves(bool on) {
     merge_ = on;
     leaf_cache_.clear();
@@ -89,6 +93,8 @@ class OctreeTerrain {
     unsigned depth;
     const Eigen::Vector3d* normal;
   };
+  /// The normal of the finest cell of the pruned `leaf` under `pos`; null for a buried cell.
+  const Eigen::Vector3d* fineNormal(const Leaf& leaf, const dReal pos[3]);
   /// The occupied leaves between two keys (inclusive), in the tree iterator's order.
   struct LeafRange {
     octomap::OcTreeKey lo, hi;
@@ -120,6 +126,7 @@ class OctreeTerrain {
   bool shortcuts_ = true;
   bool merge_ = false;
   bool keep_exposed_ = false;
+  bool fine_normals_ = false;
   /// Merges touching leaves of `leaves` along x, then y (same layer, same normal).
   void mergeCoplanar(std::vector<Leaf>* leaves);
   // Per robot geom: the leaves of its last query box. The tree is const, so a list depends

@@ -47,6 +47,9 @@ struct WorldSettings {
   /// Terrain contacts keep exposed voxel faces of pruned leaves (OctreeTerrain::
   /// setKeepExposedFaces); off reproduces the former contacts bitwise.
   bool terrain_exposed_faces = false;
+  /// Contacts on pruned terrain leaves take the normal of the finest cell under them
+  /// (OctreeTerrain::setFineLeafNormals).
+  bool terrain_fine_normals = false;
   double cfm = 1e-6;                ///< Global constraint force mixing.
   double gravity = -9.81;           ///< Gravity along world z (m/s^2).
   double surface_layer = 0.002;     ///< Allowed penetration before correction (m).

@@ -306,6 +306,24 @@ const Eigen::Vector3d& OctreeTerrain::cachedNormal(const Eigen::Vector3d& centre
   return normal_cache_.emplace(id, n).first->second;
 }
 
+const Eigen::Vector3d* OctreeTerrain::fineNormal(const Leaf& leaf, const dReal pos[3]) {
+  // The finest cell of the leaf under the contact point: a pruned leaf is solid, so its cells
+  // are there, and their normals see the map at its own resolution, not at the leaf's size.
+  const double res = tree_->getResolution();
+  Eigen::Vector3d p;
+  for (int k = 0; k < 3; ++k) {
+    const double margin = leaf.half[k] - 0.5 * res;
+    p[k] =
+        std::clamp(static_cast<double>(pos[k]), leaf.centre[k] - margin, leaf.centre[k] + margin);
+  }
+  const octomap::OcTreeKey key = tree_->coordToKey(p.x(), p.y(), p.z());
+  const unsigned depth = tree_->getTreeDepth();
+  const Eigen::Vector3d cell(tree_->keyToCoord(key[0], depth), tree_->keyToCoord(key[1], depth),
+                             tree_->keyToCoord(key[2], depth));
+  const Eigen::Vector3d& n = cachedNormal(cell, res, depth);
+  return n.squaredNorm() > 0.0 ? &n : nullptr;
+}
+
 std::vector<OctreeTerrain::Leaf>& OctreeTerrain::leavesIn(dGeomID geom,
                                                           const octomap::OcTreeKey& lo,
                                                           const octomap::OcTreeKey& hi) {
@@ -404,9 +422,12 @@ int OctreeTerrain::collide(dGeomID other, int max_contacts, dContactGeom* contac
     const int n = dCollide(scratch_, other, 4, tmp, sizeof(dContactGeom));
     if (n <= 0) continue;
     if (!leaf.normal) leaf.normal = &cachedNormal(c, leaf.size, leaf.depth);
-    const Eigen::Vector3d& surface = *leaf.normal;
+    const bool pruned = fine_normals_ && leaf.size > 1.5 * tree_->getResolution();
     for (int i = 0; i < n; ++i) {
       dContactGeom g = tmp[i];
+      const Eigen::Vector3d* fine = pruned ? fineNormal(leaf, g.pos) : leaf.normal;
+      if (!fine) continue;  // a buried cell of the pruned leaf
+      const Eigen::Vector3d& surface = *fine;
       // ODE's normal points into the first geom (the leaf); its outward face normal is -normal.
       const Eigen::Vector3d face(-g.normal[0], -g.normal[1], -g.normal[2]);
       // A normal along a world axis is a voxel face's, unless it is also a face of the robot box

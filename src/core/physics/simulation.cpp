@@ -88,6 +88,7 @@ Simulation::Simulation(std::shared_ptr<const octomap::OcTree> map, const Vehicle
   terrain_ = std::make_unique<OctreeTerrain>(std::move(map), world_->space());
   terrain_->setMaxContacts(settings_.max_contacts_per_geom);
   terrain_->setKeepExposedFaces(settings_.terrain_exposed_faces);
+  terrain_->setFineLeafNormals(settings_.terrain_fine_normals);
   if (model == ModelType::kChain) {
     vehicle_model_ = std::make_unique<ChainTrackModel>(*world_, *terrain_, vehicle_);
   } else {

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <limits>
+#include <memory>
 #include <random>
 #include <vector>
 
@@ -60,6 +61,59 @@ TEST(OctreeTerrain, RubbleFloorBetweenTheBlocksHasContactsWithExposedFaces) {
   terrain.setKeepExposedFaces(true);
   EXPECT_GT(upwardContactsAt(terrain, link, 1.5, 0.0), 0);
   for (const auto& [x, y] : holes)
+    EXPECT_GT(upwardContactsAt(terrain, link, x, y), 0)
+        << "no upward contact at " << x << ", " << y;
+  dGeomDestroy(link);
+}
+
+// A floor two cells thick at 0.1 m prunes into 0.2 m leaves; one leaf-sized column is a hole
+// (a scan's shadow). The leaf beside it takes its gradient over 0.2 m cells, which sees the hole
+// and points sideways; its finest cells see a floor with a gap and point up.
+TEST(OctreeTerrain, PrunedLeavesBesideAHoleTakeTheirFineCellsNormals) {
+  ensureOdeThread();
+  auto tree = std::make_shared<octomap::OcTree>(0.1);
+  for (double x = -0.95; x < 1.0; x += 0.1) {
+    for (double y = -0.95; y < 1.0; y += 0.1) {
+      if (x > 0.2 && x < 0.4 && y > 0.2 && y < 0.4) continue;
+      for (double z : {-0.15, -0.05})
+        tree->updateNode(x, y, z, true);
+    }
+  }
+  tree->prune();
+  OctreeTerrain terrain(tree, nullptr);
+  ASSERT_GT(std::abs(terrain.surfaceNormal({0.1, 0.3, -0.1}, 0.2, 15).x()), 0.3)
+      << "the 0.2 m leaf beside the hole is not tilted: the test shows nothing";
+  dGeomID link = dCreateBox(nullptr, 0.04, 0.05, 0.035);
+  dGeomSetPosition(link, 0.15, 0.3, 0.0175 - 0.005);  // 5 mm into the leaf's top
+  const auto normalsZ = [&] {
+    std::vector<dContactGeom> contacts(8);
+    const int n = dCollide(link, terrain.geom(), static_cast<int>(contacts.size()), contacts.data(),
+                           sizeof(dContactGeom));
+    std::vector<double> z;
+    for (int c = 0; c < n; ++c)
+      z.push_back(contacts[c].normal[2]);
+    return z;
+  };
+  // The former contacts: the top face disagrees with the tilted normal and is dropped.
+  for (double z : normalsZ())
+    EXPECT_LT(z, 0.9);
+  terrain.setFineLeafNormals(true);
+  const std::vector<double> fine = normalsZ();
+  ASSERT_FALSE(fine.empty());
+  for (double z : fine)
+    EXPECT_GT(z, 0.999);
+  dGeomDestroy(link);
+}
+
+// The same for the pruned floor between builtin rubble's blocks, without keeping exposed faces.
+TEST(OctreeTerrain, RubbleFloorBetweenTheBlocksHasContactsWithFineNormals) {
+  ensureOdeThread();
+  OctreeTerrain terrain(test::world("rubble"), nullptr);
+  terrain.setMaxContacts(4);
+  terrain.setFineLeafNormals(true);
+  dGeomID link = dCreateBox(nullptr, 0.04, 0.05, 0.035);
+  for (const auto& [x, y] :
+       {std::pair{1.5, 0.0}, {2.03, -0.31}, {2.105, -0.27}, {2.24, -0.93}, {3.265, -0.30}})
     EXPECT_GT(upwardContactsAt(terrain, link, x, y), 0)
         << "no upward contact at " << x << ", " << y;
   dGeomDestroy(link);

@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdlib>
 #include <fstream>
 #include <iostream>
 #include <string>
@@ -115,22 +116,23 @@ World realScan() {
   return {"real scan", terrain::loadMap(kRealScan, options), {10.0, -5.0, -0.3}};
 }
 
-// Issue 15's acceptance, not met: 185 of these 200 samples (92.5 %) on the real scan (about
-// 17 s) with floating returns dropped, 190 with the heading footprint (off by default), but
-// over 2 000 samples 90.7 % with it (1 772, 88.6 %, before both rules). The misses are drives
-// that stall or slow on rough ground and one-voxel ledges, chassis contact, and ground rising
-// under the footprint more than the start's lift (docs/findings.md).
+// Issue 15's acceptance, not met: 189 of these 200 samples (94.5 %) on the real scan (about
+// 17 s), 733 of 800 (91.6 %; TP_AGREE_N sets the count). The misses are starts whose footprint
+// overlaps a wall or vegetation along the cost-to-go heading, tracks along scan holes the
+// support rule does not see, and slow drives on rough ground (docs/findings.md).
 TEST(GraphAgreement, DISABLED_RealScanAgreesAtLeast95Percent) {
   if (!std::ifstream(kRealScan).good()) GTEST_SKIP() << "real scan not present at " << kRealScan;
-  const AgreementReport r = runAgreement(realScan(), 200);
-  EXPECT_EQ(r.samples, 200u);
+  const char* n = std::getenv("TP_AGREE_N");
+  const std::size_t samples = n ? std::stoul(n) : 200u;
+  const AgreementReport r = runAgreement(realScan(), samples);
+  EXPECT_EQ(r.samples, samples);
   EXPECT_GE(r.progressedFraction(), 0.95);
 }
 
-// The real scan's agreement at its measured level, about 90 % over 800-2 000 samples (36 of
-// these 40 progressed, 39 placed, with the floating returns; 38 and 40 with the heading
-// footprint; 30 and 37 before the underbody check and the tilted start), so it does not get
-// worse unnoticed. The bound sits two draws' noise (2 x 4.7 % at 40) below the level.
+// The real scan's agreement at its measured level, about 92 % over 800 samples (38 of these 40
+// progressed, 39 placed; 36 before the fine leaf normals, 30 and 37 before the underbody check
+// and the tilted start), so it does not get worse unnoticed. The bound sits two draws' noise
+// (2 x 4.3 % at 40) below the level.
 TEST(GraphAgreement, RealScanAgreementStaysAtItsMeasuredLevel) {
   if (!std::ifstream(kRealScan).good()) GTEST_SKIP() << "real scan not present at " << kRealScan;
   const AgreementReport r = runAgreement(realScan(), 40);
