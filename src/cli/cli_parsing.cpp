@@ -56,6 +56,14 @@ std::uint32_t seedFrom(long long value, const std::string& what) {
   return static_cast<std::uint32_t>(value);
 }
 
+terrain::MapLoadOptions mapLoadOptions(double resolution, bool condition) {
+  terrain::MapLoadOptions options;
+  options.resolution = resolution;
+  options.condition = condition;
+  options.warn = [](const std::string& message) { std::cerr << "warning: " << message << "\n"; };
+  return options;
+}
+
 std::string configPath(const std::string& file) {
   return std::string(TP_SOURCE_DIR) + "/config/" + file;
 }

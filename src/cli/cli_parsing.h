@@ -23,6 +23,10 @@ std::uint32_t seedFrom(long long value, const std::string& what);
 /// @brief The JSON form of a map summary (resolution, bounds, counts, memory).
 nlohmann::json toJson(const terrain::MapSummary& summary);
 
+/// @brief Map loading options of a command: `resolution`, conditioning on or off, and the
+/// loader's warnings (a cloud sparser than the voxels, ...) on stderr.
+terrain::MapLoadOptions mapLoadOptions(double resolution, bool condition);
+
 /// @brief Path of a file in the package's config/ folder.
 std::string configPath(const std::string& file);
 

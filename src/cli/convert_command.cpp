@@ -28,14 +28,11 @@ struct ConvertArgs {
 };
 
 void runConvert(const ConvertArgs& args) {
-  terrain::MapLoadOptions options;
-  options.resolution = args.resolution;
-  options.condition = args.condition;
+  terrain::MapLoadOptions options = mapLoadOptions(args.resolution, args.condition);
   options.scale = args.scale;
   const auto t = parseNumbers(args.translate, 3, "--translate");
   options.translate = Eigen::Vector3d(t[0], t[1], t[2]);
   options.voxel_filter = args.voxel_filter;
-  options.warn = [](const std::string& message) { std::cerr << "warning: " << message << "\n"; };
   const auto tree = terrain::loadMap(args.in, options);
   if (terrain::lowerExtension(args.out) == ".pcd") {
     // The cloud itself, for scans to be voxelised or filtered elsewhere.

@@ -135,10 +135,7 @@ void writeCsv(const traversability::TraversabilityGraph& g, const std::vector<do
 }
 
 void runHeuristic(const HeuristicArgs& args) {
-  terrain::MapLoadOptions options;
-  options.resolution = args.resolution;
-  options.condition = !args.raw;
-  const auto tree = terrain::loadMap(args.map, options);
+  const auto tree = terrain::loadMap(args.map, mapLoadOptions(args.resolution, !args.raw));
 
   Eigen::Vector3d goal;
   double goal_radius = args.goal_radius;

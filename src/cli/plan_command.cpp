@@ -113,10 +113,7 @@ void writePng(const planning::PlanResult& result, planning::TrackedPlanner& plan
 int runPlan(const PlanArgs& a) {
   planning::PlanRequest request;
   request.settings = settingsFrom(a);
-  terrain::MapLoadOptions options;
-  options.resolution = a.resolution;
-  options.condition = !a.raw;
-  options.warn = [](const std::string& message) { std::cerr << "warning: " << message << "\n"; };
+  const terrain::MapLoadOptions options = mapLoadOptions(a.resolution, !a.raw);
   std::shared_ptr<octomap::OcTree> map;
   // Builtin worlds know their conventional start and goal, used when none is given.
   if (a.map.rfind("builtin:", 0) == 0) {

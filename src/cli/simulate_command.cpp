@@ -93,10 +93,7 @@ void runSimulate(const SimulateArgs& args) {
   const std::vector<Control> controls = parseControls(args.controls);
   const physics::RobotConfig robot =
       physics::loadRobotConfig(args.robot.empty() ? configPath("robot.yaml") : args.robot);
-  terrain::MapLoadOptions options;
-  options.resolution = args.resolution;
-  options.condition = !args.raw;
-  const auto map = terrain::loadMap(args.map, options);
+  const auto map = terrain::loadMap(args.map, mapLoadOptions(args.resolution, !args.raw));
 
   physics::Simulation sim(map, robot.vehicle, model, robot.world);
   // The start is put on the surface nearest its z, as the planner does.

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <string>
 
 #include <nlohmann/json.hpp>
@@ -55,6 +56,29 @@ TEST(SimulateCli, FlipperTargetsOutsideTheLimitsOrWithoutFlippersAreRefused) {
       "config/robot_flipperless.yaml --controls \"0.5,0.5,1\" --json");
   ASSERT_EQ(plain.exit_code, 0) << plain.err;
   EXPECT_FALSE(nlohmann::json::parse(plain.out).contains("flippers"));
+}
+
+// Every command that loads a cloud says when its points are sparser than the voxels, as
+// `convert` and `plan` do: the map has holes then, and the message names the voxel size to use.
+TEST(SimulateCli, CommandsLoadingASparseCloudWarnOfItsHoles) {
+  const std::string pcd = "/tmp/tracked_planner_sparse_" + std::to_string(getpid()) + ".pcd";
+  const CliRun convert =
+      runCli("convert --in \"scan:spacing=0.1,seed=1:builtin:flat\" --out " + pcd);
+  ASSERT_EQ(convert.exit_code, 0) << convert.err;
+  const CliRun simulate = runCli("simulate --map " + pcd +
+                                 " --resolution 0.05 --model surface --controls \"0.5,0.5,1\"");
+  const CliRun heuristic =
+      runCli("heuristic --map " + pcd + " --resolution 0.05 --start 0,0,0 --goal 2,0,0");
+  const CliRun dense = runCli("simulate --map " + pcd +
+                              " --resolution 0.1 --model surface --controls \"0.5,0.5,1\"");
+  std::remove(pcd.c_str());
+  for (const CliRun* run : {&simulate, &heuristic}) {
+    EXPECT_EQ(run->exit_code, 0) << run->err;
+    EXPECT_NE(run->err.find("warning: "), std::string::npos) << run->err;
+    EXPECT_NE(run->err.find("m apart"), std::string::npos) << run->err;
+  }
+  EXPECT_EQ(dense.exit_code, 0) << dense.err;
+  EXPECT_EQ(dense.err.find("warning: "), std::string::npos) << dense.err;
 }
 
 }  // namespace

@@ -65,6 +65,10 @@ class OctreeTerrain {
   /// @brief Merge neighbouring leaves of a query box that share a surface normal and a layer
   /// into one box before colliding (default off): a flat floor is then one box instead of a
   /// grid of leaves whose seams split every line contact into more, arbitrary points.
+  void setMergeCoplanarLeaves(bool on) {
+    merge_ = on;
+    leaf_cache_.clear();
+  }
   /// @brief Keep a voxel face whose normal disagrees with the leaf's surface normal when the
   /// cell just outside it, where the robot touches it, is free (off: every such face is
   /// dropped as buried). A pruned leaf's normal is taken over its whole size: under builtin
@@ -74,10 +78,6 @@ class OctreeTerrain {
   /// point (off: from the leaf over its own size). A 0.2 m floor leaf beside a scan's hole or
   /// under rubble blocks has a gradient over 0.2 m cells that points sideways or down.
   void setFineLeafNormals(bool on) { fine_normals_ = on; }
-  void setMergeCoplanarLeaves(bool on) {
-    merge_ = on;
-    leaf_cache_.clear();
-  }
   /// @brief Query counters since construction.
   const Stats& stats() const { return stats_; }
   /// @brief Outward surface normal of the leaf at `centre` with edge `size` (zero if undefined).
