@@ -1,5 +1,6 @@
 #include "tracked_planner/physics/chain_track_model.h"
 
+#include <Eigen/Cholesky>
 #include <algorithm>
 #include <cmath>
 
@@ -227,6 +228,9 @@ void ChainTrackModel::projectLoop(const Loop& loop, bool positions, bool velocit
     }
     projection_.projectVelocities(projected_, half_pitch, &projected_rates_);
   }
+  // The velocity projection is an impulse between each link and the carrier: the carrier takes
+  // the opposite of the momentum the links gain, so a free-falling robot keeps its momentum.
+  Eigen::Vector3d impulse = Eigen::Vector3d::Zero(), moment = Eigen::Vector3d::Zero();
   for (size_t i = 0; i < n; ++i) {
     const dBodyID body = loop.links[i];
     const LoopProjection::Link& l = projected_[i];
@@ -247,9 +251,27 @@ void ChainTrackModel::projectLoop(const Loop& loop, bool positions, bool velocit
       const Eigen::Vector3d& q = projected_rates_[i];
       const Eigen::Vector3d v = vc + wc.cross(p - pc) + rc * Eigen::Vector3d(q.x(), 0.0, q.y());
       const Eigen::Vector3d w = wc + rc * Eigen::Vector3d(0.0, -q.z(), 0.0);
+      dMass m;
+      dBodyGetMass(body, &m);
+      const Eigen::Matrix3d inertia_local =
+          Eigen::Map<const Eigen::Matrix<dReal, 3, 4, Eigen::RowMajor>>(m.I).leftCols<3>();
+      const Eigen::Vector3d dp = m.mass * (v - Eigen::Vector3d(dBodyGetLinearVel(body)));
+      const Eigen::Vector3d dw = w - Eigen::Vector3d(dBodyGetAngularVel(body));
+      impulse += dp;
+      moment += (p - pc).cross(dp) + r * inertia_local * r.transpose() * dw;
       dBodySetLinearVel(body, v.x(), v.y(), v.z());
       dBodySetAngularVel(body, w.x(), w.y(), w.z());
     }
+  }
+  if (velocities) {
+    dMass m;
+    dBodyGetMass(loop.carrier, &m);
+    const Eigen::Matrix3d inertia_local =
+        Eigen::Map<const Eigen::Matrix<dReal, 3, 4, Eigen::RowMajor>>(m.I).leftCols<3>();
+    const Eigen::Vector3d v = vc - impulse / m.mass;
+    const Eigen::Vector3d w = wc - (rc * inertia_local * rc.transpose()).ldlt().solve(moment);
+    dBodySetLinearVel(loop.carrier, v.x(), v.y(), v.z());
+    dBodySetAngularVel(loop.carrier, w.x(), w.y(), w.z());
   }
 }
 

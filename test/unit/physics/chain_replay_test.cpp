@@ -119,8 +119,7 @@ TEST(ChainReplay, SubstepsHoldTheChainTogetherAndStayDeterministic) {
 // Driving straight off the map's edge: once nothing supports it, the robot falls with exactly
 // gravity and keeps its horizontal velocity, and the planner's "exploding" flag (body speed over
 // HealthLimits::max_linear_speed) fires only when the fall itself has made the robot that fast.
-TEST(ChainReplay, DrivingOffTheMapEdgeIsAFreeFall) {
-  const RobotConfig cfg = robot();
+void expectFreeFallOffTheEdge(const RobotConfig& cfg) {
   Simulation sim(test::world("flat:ymin=-2,ymax=2"), cfg.vehicle, ModelType::kChain, cfg.world);
   sim.placeRobot(0.0, 0.0, 0.0, M_PI / 2.0);  // heading +y, towards the edge at y = 2 m
   sim.setTrackSpeeds(cfg.vehicle.track.max_speed, cfg.vehicle.track.max_speed);
@@ -168,6 +167,20 @@ TEST(ChainReplay, DrivingOffTheMapEdgeIsAFreeFall) {
               t_exploding - t_left, com_speed_exploding);
   EXPECT_GT(com_speed_exploding, limit - relative);
   EXPECT_LT(com_speed_exploding, limit + g * sim.stepTime() + 1e-6);
+}
+
+TEST(ChainReplay, DrivingOffTheMapEdgeIsAFreeFall) {
+  expectFreeFallOffTheEdge(robot());
+}
+
+// The loop projection's velocity part is an impulse between the links and their carrier, so
+// it keeps the robot's momentum (holding the carrier instead changed it by 1.7 cm/s here).
+TEST(ChainReplay, ProjectedChainFallsFreelyToo) {
+  RobotConfig cfg = robot();
+  cfg.world.chain_projection = 2;
+  expectFreeFallOffTheEdge(cfg);
+  cfg.world.chain_projection = 3;
+  expectFreeFallOffTheEdge(cfg);
 }
 
 }  // namespace
