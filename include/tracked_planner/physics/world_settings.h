@@ -35,8 +35,10 @@ struct WorldSettings {
   double chain_erp = 0.0;
   /// Chain model post-stabilisation (LoopProjection): 0 off; 1 after each step every loop's
   /// links are projected back onto their track plane and their hinges closed (positions);
-  /// 2 the velocities as well (no hinge-separating or out-of-plane link velocity left); 3 the
-  /// velocities only (the positions left to the Baumgarte terms).
+  /// 2 the velocities as well (no hinge-separating or out-of-plane link velocity left, the
+  /// carrier taking the opposite impulse); 3 the velocities only (the positions left to the
+  /// Baumgarte terms). Off for both robots: moving links that the ground holds undoes their
+  /// friction (flat drift, turns and climbs worsen; docs/findings.md).
   int chain_projection = 0;
   /// Project after every substep instead of once per step.
   bool chain_projection_every_substep = false;
@@ -45,8 +47,9 @@ struct WorldSettings {
   /// 25 rad/s; contacts squeezing a 0.04 kg link flick it to hundreds.
   double chain_link_max_rate = 0.0;
   /// Terrain contacts keep exposed voxel faces of pruned leaves (OctreeTerrain::
-  /// setKeepExposedFaces); off reproduces the former contacts bitwise.
-  bool terrain_exposed_faces = false;
+  /// setKeepExposedFaces); off reproduces the former contacts, which let wheels and links
+  /// fall through the rubble floor between the blocks.
+  bool terrain_exposed_faces = true;
   /// Contacts on pruned terrain leaves take the normal of the finest cell under them
   /// (OctreeTerrain::setFineLeafNormals).
   bool terrain_fine_normals = false;
