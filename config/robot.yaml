@@ -51,8 +51,9 @@ world:
   iterations: 20             # QuickStep iterations per substep (chain model)
   chain_substeps: 6          # ODE steps per step for the chain: hinge stiffness grows as 1/substep^2
   chain_erp: 0.95            # the chain world's ERP at the full step (0.76 per substep after rescaling)
-  chain_projection: 0        # chain loops projected after each step: 0 off, 1 positions, 2 and velocities, 3 velocities only
-                             # (off: moving links the ground holds undoes their friction; docs/findings.md)
+  chain_projection: 2        # chain loops projected after each step: 0 off, 1 positions, 2 and velocities, 3 velocities only
+  chain_projection_threshold: 0.0025 # positions only of loops opened past this (m): moving links the ground
+                             # holds every step undoes their friction (docs/findings.md)
   chain_link_max_rate: 0.0   # with chain_projection 2: cap on a link's turn rate relative to its carrier (rad/s, 0 none)
   surface_iterations: 20     # QuickStep iterations (surface model)
   erp: 0.2                   # joint error reduction (also the planar joint's correction)

@@ -37,11 +37,15 @@ struct WorldSettings {
   /// links are projected back onto their track plane and their hinges closed (positions);
   /// 2 the velocities as well (no hinge-separating or out-of-plane link velocity left, the
   /// carrier taking the opposite impulse); 3 the velocities only (the positions left to the
-  /// Baumgarte terms). Off for both robots: moving links that the ground holds undoes their
-  /// friction (flat drift, turns and climbs worsen; docs/findings.md).
+  /// Baumgarte terms). Moving links that the ground holds every step undoes their friction
+  /// (flat drift, turns and climbs worsen): see chain_projection_threshold.
   int chain_projection = 0;
   /// Project after every substep instead of once per step.
   bool chain_projection_every_substep = false;
+  /// With chain_projection 1 or 2: a loop's link positions are projected only when its largest
+  /// hinge gap or planar offset exceeds this (m; 0 = every step). Moving links that the ground
+  /// holds undoes their friction, so projecting every step slows turns and stalls climbs.
+  double chain_projection_threshold = 0.0;
   /// With chain_projection 2: a link's turn rate relative to its carrier is capped here first
   /// (rad/s, 0 = no cap). Wrapping the smallest wheel (0.04 m) at full speed (1 m/s) is
   /// 25 rad/s; contacts squeezing a 0.04 kg link flick it to hundreds.

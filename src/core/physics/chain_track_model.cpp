@@ -192,11 +192,12 @@ void ChainTrackModel::projectLoop(const Loop& loop, bool positions, bool velocit
   const Eigen::Vector3d pc = bodyPosition(loop.carrier);
   const size_t n = loop.links.size();
   projected_.resize(n);
+  double planar = 0.0;
   for (size_t i = 0; i < n; ++i) {
     const dBodyID body = loop.links[i];
     const Eigen::Vector3d p = rc.transpose() * (bodyPosition(body) - pc);
     const Eigen::Matrix3d r = rc.transpose() * bodyRotation(body);
-    raw_planar_ = std::max(raw_planar_, std::abs(p.y() - loop.plane_y));
+    planar = std::max(planar, std::abs(p.y() - loop.plane_y));
     LoopProjection::Link& l = projected_[i];
     l.x = p.x();
     l.z = p.z();
@@ -204,7 +205,14 @@ void ChainTrackModel::projectLoop(const Loop& loop, bool positions, bool velocit
     l.inv_mass = loop.link_inv_mass;
     l.inv_inertia = loop.link_inv_inertia;
   }
+  raw_planar_ = std::max(raw_planar_, planar);
   const double half_pitch = 0.5 * loop.pitch;
+  // Links that the ground holds keep their friction when they are left where the solve put
+  // them: positions are projected only where the loop has opened past the threshold.
+  const double threshold = world_.settings().chain_projection_threshold;
+  if (positions && threshold > 0.0 && planar <= threshold &&
+      LoopProjection::maxGap(projected_, half_pitch) <= threshold)
+    positions = false;
   // Newton on the exact constraints: a step's gaps (< 1 cm) close to 1e-7 m in 2-3 iterations.
   const double raw_gap = positions ? projection_.projectPositions(&projected_, half_pitch, 4, 1e-7)
                                    : LoopProjection::maxGap(projected_, half_pitch);

@@ -59,6 +59,7 @@ const YamlFields<WorldSettings>& worldFields() {
     f.add("chain_warm_start", &W::chain_warm_start);
     f.add("chain_projection", &W::chain_projection);
     f.add("chain_projection_every_substep", &W::chain_projection_every_substep);
+    f.add("chain_projection_threshold", &W::chain_projection_threshold);
     f.add("chain_link_max_rate", &W::chain_link_max_rate);
     f.add("terrain_exposed_faces", &W::terrain_exposed_faces);
     f.add("terrain_fine_normals", &W::terrain_fine_normals);

@@ -34,6 +34,8 @@ void validate(const WorldSettings& s) {
         "chain_erp must be in [0, 1] (0: erp)");
   check(s.chain_projection >= 0 && s.chain_projection <= 3,
         "chain_projection must be 0, 1, 2 or 3");
+  check(std::isfinite(s.chain_projection_threshold) && s.chain_projection_threshold >= 0.0,
+        "chain_projection_threshold must be >= 0");
   check(std::isfinite(s.chain_link_max_rate) && s.chain_link_max_rate >= 0.0,
         "chain_link_max_rate must be >= 0");
   check(std::isfinite(s.cfm) && s.cfm >= 0.0, "cfm must be >= 0");

@@ -130,11 +130,13 @@ TEST(LoopProjection, VelocitiesKeepNoHingeRateAndOnlyLoseTheSeparatingPart) {
 // The chain model with world.chain_projection: with positions (mode 2) every step ends with the
 // hinges closed and the links on their planes; in every mode (velocities only, a link rate cap)
 // a snapshot restores the motion bitwise (the projection reads only the bodies' state), in the
-// same world and in a fresh one.
-void expectProjectedChainRestoresBitwise(int mode, double max_rate) {
+// same world and in a fresh one. With a threshold (the shipped robot's) positions are projected
+// only where a loop opened past it.
+void expectProjectedChainRestoresBitwise(int mode, double max_rate, double threshold = 0.0) {
   RobotConfig robot = test::flipperRobot();
   robot.world.chain_projection = mode;
   robot.world.chain_link_max_rate = max_rate;
+  robot.world.chain_projection_threshold = threshold;
   auto map = test::world("rubble:seed=3");
   auto make = [&] { return Simulation(map, robot.vehicle, ModelType::kChain, robot.world); };
   Simulation a = make();
@@ -144,7 +146,7 @@ void expectProjectedChainRestoresBitwise(int mode, double max_rate) {
   a.run(0.5);
   const std::vector<double> snap = a.snapshot();
   const auto& chain = dynamic_cast<const ChainTrackModel&>(a.vehicleModel());
-  auto drive = [mode](Simulation& sim) {
+  auto drive = [mode, threshold](Simulation& sim) {
     double worst_hinge = 0.0, worst_planar = 0.0;
     for (int i = 0; i < 50; ++i) {
       sim.step();
@@ -152,9 +154,11 @@ void expectProjectedChainRestoresBitwise(int mode, double max_rate) {
       worst_hinge = std::max(worst_hinge, h.max_hinge_error);
       worst_planar = std::max(worst_planar, h.max_planar_error);
     }
-    if (mode != 3) {
+    if (mode != 3 && threshold == 0.0) {
       EXPECT_LT(worst_hinge, 1e-5) << "mode " << mode;
       EXPECT_LT(worst_planar, 1e-9) << "mode " << mode;
+    } else if (mode != 3) {
+      EXPECT_LE(worst_planar, threshold) << "mode " << mode;
     }
     return sim.snapshot();
   };
@@ -179,6 +183,7 @@ TEST(ChainProjection, ClosesTheLoopsAndRestoresBitwise) {
 TEST(ChainProjection, VelocitiesOnlyAndRateCapRestoreBitwise) {
   expectProjectedChainRestoresBitwise(3, 0.0);
   expectProjectedChainRestoresBitwise(2, 60.0);
+  expectProjectedChainRestoresBitwise(2, 0.0, 0.0025);
 }
 
 }  // namespace

@@ -98,7 +98,11 @@ double randomFlipperDrive(double seconds, unsigned seed) {
       EXPECT_LE(h.max_hinge_error, 0.005) << "seed " << seed << " t " << t;
       EXPECT_LE(h.max_planar_error, 0.003) << "seed " << seed << " t " << t;
       EXPECT_FALSE(sim.robotInsideTerrain()) << "seed " << seed << " t " << t;
-      if (h.non_finite || h.max_hinge_error > 0.005 || h.max_planar_error > 0.003) {
+      // The steering back below is open loop: a turn on rubble can fall short and the drive
+      // leave the map (a fall keeps every bound, so it would pass by falling).
+      const double z = sim.chassisPose().translation().z();
+      EXPECT_GT(z, -0.5) << "seed " << seed << " t " << t << ": off the map";
+      if (h.non_finite || h.max_hinge_error > 0.005 || h.max_planar_error > 0.003 || z < -0.5) {
         std::printf("seed %u: first violation at t %.2f s: hinge %.2e m, planar %.2e m\n", seed, t,
                     h.max_hinge_error, h.max_planar_error);
         return worst_hinge;
