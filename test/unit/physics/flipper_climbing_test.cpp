@@ -158,16 +158,14 @@ TEST(FlipperClimbing, SurfaceNotAFortyFiveDegreeRamp) {
   ramp(ModelType::kSurface, 45.0, false);
 }
 
-// The chain model (6 substeps of 20 sweeps, chain ERP 0.95) takes the step, the ramp and the
-// negatives. Known failures: on the staircase (up: x 1.62 m, down: x 1.90 m) and over the
-// 0.3 m gap (x 2.48 m) the run turns unstable (a body past HealthLimits) where the flippers
-// first carry the robot onto an edge; docs/findings.md (2026-12-16 19:15). With
-// world.chain_projection 2 the descent and the gap pass but the projection fails the rubble
-// drive earlier (2026-12-21 01:05). Run with --gtest_also_run_disabled_tests.
+// The chain model (6 substeps of 20 sweeps, chain ERP 0.95, loops projected past 2.5 mm) takes
+// the step, the ramp, the descent, the 0.3 m gap and the negatives. Known failure: up the
+// staircase it stalls at the first risers (x 1.70 m; docs/findings.md, 2026-12-21 03:55 and
+// 01:05). Run with --gtest_also_run_disabled_tests.
 TEST(FlipperClimbing, DISABLED_ChainStairsUp) {
   stairsUp(ModelType::kChain);
 }
-TEST(FlipperClimbing, DISABLED_ChainStairsDown) {
+TEST(FlipperClimbing, ChainStairsDown) {
   stairsDown(ModelType::kChain);
 }
 TEST(FlipperClimbing, ChainStepOfAQuarterMetre) {
@@ -176,7 +174,7 @@ TEST(FlipperClimbing, ChainStepOfAQuarterMetre) {
 TEST(FlipperClimbing, ChainNotAHalfMetreStep) {
   notAHalfMetreStep(ModelType::kChain);
 }
-TEST(FlipperClimbing, DISABLED_ChainGapOfThirtyCentimetres) {
+TEST(FlipperClimbing, ChainGapOfThirtyCentimetres) {
   gap(ModelType::kChain, 0.3, true);
 }
 TEST(FlipperClimbing, ChainNotAGapWiderThanTheRobot) {
