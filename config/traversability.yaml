@@ -8,7 +8,7 @@ traversability:
   # URDF. Setting one here is an error.
   min_support: 0.5           # fraction of the footprint disc that must carry surface
   min_obstacle_voxels: 2     # voxels in the body band that block (1 voxel: scan noise)
-  heading_footprint: false   # true: edges also need the footprint rectangle along them free
+  heading_footprint: true    # edges also need the footprint rectangle along them free
                              # (agreement +1.4 points, plans up to 3.75x slower: findings 12-21 01:45)
 
   # Surface extraction.

@@ -49,9 +49,9 @@ struct TraversabilitySettings {
   /// @brief Also check the footprint rectangle (footprint_length x footprint_width) along each
   /// edge's heading: an edge is kept only when min_obstacle_voxels body-band voxels stand in
   /// neither end's rectangle along it (the disc above misses the footprint's front and back).
-  /// Off by default: real-scan agreement 90.7 % of 2 000 on (734 of 800; 717 off), but plans
-  /// up to 3.75x slower on scanned flipper worlds and 2.3x the propagations on real-scan-back.
-  bool heading_footprint = false;
+  /// The rectangle's band never starts below the point's own height. Real-scan agreement 749
+  /// of 800 with it, 733 without; planner propagations the same (docs/findings.md).
+  bool heading_footprint = true;
 
   // --- Surface extraction ---
   /// @brief Treat unknown voxels above the ground as free (builtin worlds store only occupied

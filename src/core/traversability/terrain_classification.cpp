@@ -226,12 +226,16 @@ TerrainAttributes classifyTerrain(const Surface& surface, const SurfaceNormals& 
     // The first of `offsets` (in their order) by which the body band over the local plane
     // holds min_obstacle_voxels voxels, or null: isolated returns (vegetation, noise) below
     // that count do not block.
-    const auto blockingOffset = [&](const std::vector<ColumnOffset>& offsets) {
+    // `level_floor`: the band never starts below the point's own height (the rectangles reach
+    // twice the disc's radius, where a plane tilted by a step's edge passes far under the floor
+    // behind and would count the floor itself).
+    const auto blockingOffset = [&](const std::vector<ColumnOffset>& offsets, bool level_floor) {
       int found = 0;
       for (const auto& o : offsets) {
         if (!columns.contains(cx + o.dx, cy + o.dy)) continue;
         const size_t col = columns.index(cx + o.dx, cy + o.dy);
-        const double plane = z + (gx * o.dx + gy * o.dy) * res;
+        const double tilted = z + (gx * o.dx + gy * o.dy) * res;
+        const double plane = level_floor ? std::max(tilted, z) : tilted;
         found += columns.countInBand(col, plane + settings.max_step + kEps,
                                      plane + settings.min_clearance - kEps,
                                      settings.min_obstacle_voxels - found);
@@ -242,7 +246,7 @@ TerrainAttributes classifyTerrain(const Surface& surface, const SurfaceNormals& 
     // The plane is at least z - |g| r_soft over the disc: nothing above that plus max_step?
     const double lowest_band = z - std::hypot(gx, gy) * r_soft + settings.max_step + kEps;
     const bool clear = max_top[surface.column[i]] <= lowest_band;
-    const ColumnOffset* nearest = clear ? nullptr : blockingOffset(body_offsets);
+    const ColumnOffset* nearest = clear ? nullptr : blockingOffset(body_offsets, false);
     const double obstacle = nearest ? nearest->distance : kInf;
     a.obstacle_distance[i] = static_cast<float>(obstacle);
 
@@ -283,9 +287,10 @@ TerrainAttributes classifyTerrain(const Surface& surface, const SurfaceNormals& 
                                    body_plane_offsets, chassis_offsets) > underbody_limit + kEps) {
       continue;  // obstacle: the chassis would rest on a bump between the tracks
     }
-    // The rectangles lie in the disc: without min_obstacle_voxels in it, none is blocked.
+    // The rectangles lie in the disc: without min_obstacle_voxels in its band, none is checked
+    // (the level floor moves a rectangle's band up only where the plane dips below the point).
     for (int k = 0; k < kHeadingBins && heading_footprint && obstacle < kInf; ++k) {
-      if (blockingOffset(rect_offsets[k])) {
+      if (blockingOffset(rect_offsets[k], true)) {
         a.blocked_headings[i] |= static_cast<std::uint8_t>(1u << k);
       }
     }

@@ -116,29 +116,29 @@ World realScan() {
   return {"real scan", terrain::loadMap(kRealScan, options), {10.0, -5.0, -0.3}};
 }
 
-// Issue 15's acceptance, not met: 189 of these 200 samples (94.5 %) on the real scan (about
-// 17 s), 733 of 800 (91.6 %; TP_AGREE_N sets the count). The misses are starts whose footprint
-// overlaps a wall or vegetation along the cost-to-go heading, tracks along scan holes the
-// support rule does not see, and slow drives on rough ground (docs/findings.md).
+// Issue 15's acceptance, not met: 749 of these 800 samples (93.6 %) on the real scan (about
+// 70 s; TP_AGREE_N sets the count; 194 of the first 200, a lucky draw). The misses are chassis
+// contacts beside scan holes, slow drives on rough ground, and starts whose footprint overlaps
+// vegetation (docs/findings.md).
 TEST(GraphAgreement, DISABLED_RealScanAgreesAtLeast95Percent) {
   if (!std::ifstream(kRealScan).good()) GTEST_SKIP() << "real scan not present at " << kRealScan;
   const char* n = std::getenv("TP_AGREE_N");
-  const std::size_t samples = n ? std::stoul(n) : 200u;
+  const std::size_t samples = n ? std::stoul(n) : 800u;
   const AgreementReport r = runAgreement(realScan(), samples);
   EXPECT_EQ(r.samples, samples);
   EXPECT_GE(r.progressedFraction(), 0.95);
 }
 
-// The real scan's agreement at its measured level, about 92 % over 800 samples (38 of these 40
-// progressed, 39 placed; 36 before the fine leaf normals, 30 and 37 before the underbody check
-// and the tilted start), so it does not get worse unnoticed. The bound sits two draws' noise
-// (2 x 4.3 % at 40) below the level.
+// The real scan's agreement at its measured level, 93.6 % over 800 samples (40 of these 40
+// progressed and placed; 38 before the heading footprint, 36 before the fine leaf normals), so
+// it does not get worse unnoticed. The bound sits two draws' noise (2 x 3.9 % at 40) below the
+// level.
 TEST(GraphAgreement, RealScanAgreementStaysAtItsMeasuredLevel) {
   if (!std::ifstream(kRealScan).good()) GTEST_SKIP() << "real scan not present at " << kRealScan;
   const AgreementReport r = runAgreement(realScan(), 40);
   EXPECT_EQ(r.samples, 40u);
   EXPECT_GE(r.placedFraction(), 0.95);
-  EXPECT_GE(r.progressedFraction(), 0.8);
+  EXPECT_GE(r.progressedFraction(), 0.85);
 }
 
 }  // namespace

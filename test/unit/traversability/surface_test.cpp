@@ -145,5 +145,34 @@ TEST(Surface, AHeadingIsBlockedWhenThePostIsInItsFootprint) {
   EXPECT_EQ(classifyTerrain(surface, normals, columns, s).blocked_headings[v], 0u);
 }
 
+// Before a 0.25 m step (max_step) the normal leans with the step's edge (24 degrees 0.125 m
+// from it), and its plane extrapolated over the footprint's 0.6 m behind passes 0.27 m under the
+// floor there: the floor itself stood in the body band and blocked the head-on climb (plans on
+// step-25cm took 6x the propagations). The rectangles' band starts no lower than the point's
+// own height.
+TEST(Surface, TheFloorBehindAStepsFootDoesNotBlockTheClimb) {
+  const double res = 0.05;
+  octomap::OcTree tree(res);
+  addGround(tree, -2.0, 2.0, -2.0, 2.0);
+  fillBox(tree, {0.0, -2.0, 0.0}, {2.0, 2.0, 0.25});
+  finish(tree);
+  TraversabilitySettings s;
+  s.heading_footprint = true;
+  s.footprint_length = 1.2;
+  s.footprint_width = 0.62;
+  s.max_step = 0.25;
+  s.max_slope_deg = 40.0;  // the shipped robot's limits
+  const auto columns = OccupancyColumns::fromOctree(tree);
+  const Surface surface = extractSurface(tree, columns, s);
+  const SurfaceNormals normals = estimateNormals(surface, columns, s);
+  int cx = 0, cy = 0;
+  const TerrainAttributes a = classifyTerrain(surface, normals, columns, s);
+  ASSERT_TRUE(columns.columnOf(-0.125, 0.0, &cx, &cy));
+  const uint32_t v = surface.column_begin[columns.index(cx, cy)];
+  ASSERT_GT(std::acos(normals.normals[v].z()), 0.35) << "the foot's normal does not lean";
+  ASSERT_TRUE(a.traversable(v));
+  EXPECT_FALSE(a.blocked_headings[v] & (1u << headingBin(0.0)));
+}
+
 }  // namespace
 }  // namespace tracked_planner::traversability
