@@ -39,7 +39,7 @@ world:
   surface_iterations: 20     # QuickStep iterations (surface model: one body, ~25 rows)
   erp: 0.2                   # joint error reduction (also the planar joint's correction)
   cfm: 1.0e-6                # constraint force mixing
-  terrain_exposed_faces: true # keep exposed faces of pruned terrain leaves (rubble floor holes; docs/findings.md)
+  terrain_exposed_faces: true # chain model: keep exposed faces of pruned terrain leaves (rubble floor holes)
   terrain_fine_normals: true # contacts on pruned leaves take the normal of the finest cell under them
   gravity: -9.81
   surface_layer: 0.002       # tolerated penetration (m)

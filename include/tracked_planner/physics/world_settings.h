@@ -50,9 +50,10 @@ struct WorldSettings {
   /// (rad/s, 0 = no cap). Wrapping the smallest wheel (0.04 m) at full speed (1 m/s) is
   /// 25 rad/s; contacts squeezing a 0.04 kg link flick it to hundreds.
   double chain_link_max_rate = 0.0;
-  /// Terrain contacts keep exposed voxel faces of pruned leaves (OctreeTerrain::
-  /// setKeepExposedFaces); off reproduces the former contacts, which let wheels and links
-  /// fall through the rubble floor between the blocks.
+  /// The chain model's terrain contacts keep exposed voxel faces of pruned leaves
+  /// (OctreeTerrain::setKeepExposedFaces); off reproduces the former contacts, which let
+  /// wheels and links fall through the rubble floor between the blocks. The surface model
+  /// never keeps them: on scans the kept riser faces stall its belt.
   bool terrain_exposed_faces = true;
   /// Contacts on pruned terrain leaves take the normal of the finest cell under them
   /// (OctreeTerrain::setFineLeafNormals).
