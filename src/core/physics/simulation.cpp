@@ -87,8 +87,8 @@ Simulation::Simulation(std::shared_ptr<const octomap::OcTree> map, const Vehicle
   world_ = std::make_unique<OdeWorld>(substepSettings(own, substeps_));
   terrain_ = std::make_unique<OctreeTerrain>(std::move(map), world_->space());
   terrain_->setMaxContacts(settings_.max_contacts_per_geom);
-  // The chain's link-sized geoms fall into holes a face less leaves; the surface model's belt
-  // is the smooth surface over them, and a kept riser face stops it (docs/architecture.md).
+  // The chain's link-sized geoms fall into the holes a dropped face leaves; the surface model's
+  // belt is the smooth surface over them, and a kept riser face stops it (docs/architecture.md).
   terrain_->setKeepExposedFaces(settings_.terrain_exposed_faces && model == ModelType::kChain);
   terrain_->setFineLeafNormals(settings_.terrain_fine_normals);
   if (model == ModelType::kChain) {
