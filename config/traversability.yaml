@@ -9,7 +9,7 @@ traversability:
   min_support: 0.5           # fraction of the footprint disc that must carry surface
   min_obstacle_voxels: 2     # voxels in the body band that block (1 voxel: scan noise)
   heading_footprint: true    # edges also need the footprint rectangle along them free
-                             # (agreement +1.4 points, plans up to 3.75x slower: findings 12-21 01:45)
+                             # (real-scan agreement 733 -> 749 of 800, plans as fast: findings)
 
   # Surface extraction.
   unknown_is_free: true      # builtin worlds store occupied voxels only

@@ -421,13 +421,14 @@ int OctreeTerrain::collide(dGeomID other, int max_contacts, dContactGeom* contac
     dContactGeom tmp[4];
     const int n = dCollide(scratch_, other, 4, tmp, sizeof(dContactGeom));
     if (n <= 0) continue;
-    if (!leaf.normal) leaf.normal = &cachedNormal(c, leaf.size, leaf.depth);
+    // A pruned leaf's contacts take their finest cells' normals; its own is not needed then.
     const bool pruned = fine_normals_ && leaf.size > 1.5 * tree_->getResolution();
+    if (!pruned && !leaf.normal) leaf.normal = &cachedNormal(c, leaf.size, leaf.depth);
     for (int i = 0; i < n; ++i) {
       dContactGeom g = tmp[i];
-      const Eigen::Vector3d* fine = pruned ? fineNormal(leaf, g.pos) : leaf.normal;
-      if (!fine) continue;  // a buried cell of the pruned leaf
-      const Eigen::Vector3d& surface = *fine;
+      const Eigen::Vector3d* normal = pruned ? fineNormal(leaf, g.pos) : leaf.normal;
+      if (!normal) continue;  // a buried cell of the pruned leaf
+      const Eigen::Vector3d& surface = *normal;
       // ODE's normal points into the first geom (the leaf); its outward face normal is -normal.
       const Eigen::Vector3d face(-g.normal[0], -g.normal[1], -g.normal[2]);
       // A normal along a world axis is a voxel face's, unless it is also a face of the robot box

@@ -225,10 +225,9 @@ TerrainAttributes classifyTerrain(const Surface& surface, const SurfaceNormals& 
 
     // The first of `offsets` (in their order) by which the body band over the local plane
     // holds min_obstacle_voxels voxels, or null: isolated returns (vegetation, noise) below
-    // that count do not block.
-    // `level_floor`: the band never starts below the point's own height (the rectangles reach
-    // twice the disc's radius, where a plane tilted by a step's edge passes far under the floor
-    // behind and would count the floor itself).
+    // that count do not block. With `level_floor` the band never starts below the point's own
+    // height: the rectangles reach twice the disc's radius, where a plane tilted by a step's
+    // edge passes far under the floor behind and would count the floor itself.
     const auto blockingOffset = [&](const std::vector<ColumnOffset>& offsets, bool level_floor) {
       int found = 0;
       for (const auto& o : offsets) {
