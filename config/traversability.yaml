@@ -10,6 +10,9 @@ traversability:
   min_obstacle_voxels: 2     # voxels in the body band that block (1 voxel: scan noise)
   heading_footprint: true    # edges also need the footprint rectangle along them free
                              # (real-scan agreement 733 -> 749 of 800, plans as fast: findings)
+  heading_obstacle_voxels: 1 # voxels in a heading's rectangle that block that heading
+  track_support: true        # and both tracks ground behind and ahead of the centre
+                             # (both: agreement 749 -> 771 of 800, findings)
 
   # Surface extraction.
   unknown_is_free: true      # builtin worlds store occupied voxels only

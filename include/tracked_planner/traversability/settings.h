@@ -47,11 +47,23 @@ struct TraversabilitySettings {
   int min_obstacle_voxels = 2;
 
   /// @brief Also check the footprint rectangle (footprint_length x footprint_width) along each
-  /// edge's heading: an edge is kept only when min_obstacle_voxels body-band voxels stand in
-  /// neither end's rectangle along it (the disc above misses the footprint's front and back).
+  /// edge's heading: an edge is kept only when heading_obstacle_voxels body-band voxels stand
+  /// in neither end's rectangle along it (the disc above misses the footprint's front and back).
   /// The rectangle's band never starts below the point's own height. Real-scan agreement 749
   /// of 800 with it, 733 without; planner propagations the same (docs/findings.md).
   bool heading_footprint = true;
+
+  /// @brief Body-band voxels in a heading's footprint rectangle that block that heading. One:
+  /// whatever stands in the rectangle touches the body headed so, and blocking a heading
+  /// leaves the point its others, so a stray return does not cut the graph as it would
+  /// through min_obstacle_voxels (real-scan agreement 755 -> 771 of 800 with track_support).
+  int heading_obstacle_voxels = 1;
+
+  /// @brief Also block the headings along which a track (the outer quarter of the footprint
+  /// width on either side, over its length) finds no ground near the local plane ahead of or
+  /// behind the centre, or none over a run longer than max_gap (TrackStrips): the robot would
+  /// tip into a hole beside it. Sparse ground carries a track, so real scans keep their graph.
+  bool track_support = true;
 
   // --- Surface extraction ---
   /// @brief Treat unknown voxels above the ground as free (builtin worlds store only occupied

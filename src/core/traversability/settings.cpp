@@ -35,6 +35,8 @@ const YamlFields<TraversabilitySettings>& fields() {
     f.add("unknown_is_free", &S::unknown_is_free);
     f.add("min_obstacle_voxels", &S::min_obstacle_voxels);
     f.add("heading_footprint", &S::heading_footprint);
+    f.add("heading_obstacle_voxels", &S::heading_obstacle_voxels);
+    f.add("track_support", &S::track_support);
     f.add("min_normal_neighbours", &S::min_normal_neighbours);
     return f;
   }();
@@ -77,6 +79,9 @@ void validate(const TraversabilitySettings& s) {
   fields().checkRanges(s, std::string(kOrigin) + ": ");
   if (s.min_obstacle_voxels < 1 || s.min_obstacle_voxels > 1000) {
     fail("min_obstacle_voxels must be in [1, 1000]");
+  }
+  if (s.heading_obstacle_voxels < 1 || s.heading_obstacle_voxels > 1000) {
+    fail("heading_obstacle_voxels must be in [1, 1000]");
   }
   if (s.min_normal_neighbours < 3 || s.min_normal_neighbours > 1000) {
     fail("min_normal_neighbours must be in [3, 1000]");

@@ -7,6 +7,7 @@
 #include <Eigen/Dense>
 
 #include "tracked_planner/traversability/column_offsets.h"
+#include "tracked_planner/traversability/track_strips.h"
 
 namespace tracked_planner::traversability {
 
@@ -202,6 +203,10 @@ TerrainAttributes classifyTerrain(const Surface& surface, const SurfaceNormals& 
     }
   }
 
+  const TrackStrips tracks(settings.footprint_length, settings.footprint_width, res, kHeadingBins,
+                           body_offsets);
+  std::vector<std::int8_t> ground_at(body_offsets.size());  // per point: -1 not yet asked
+
   TerrainAttributes a;
   a.blocked_headings.assign(n, 0);
   a.classes.assign(n, TerrainClass::kObstacle);
@@ -224,11 +229,12 @@ TerrainAttributes classifyTerrain(const Surface& surface, const SurfaceNormals& 
     const double z = surface.points[i].z();
 
     // The first of `offsets` (in their order) by which the body band over the local plane
-    // holds min_obstacle_voxels voxels, or null: isolated returns (vegetation, noise) below
-    // that count do not block. With `level_floor` the band never starts below the point's own
+    // holds `needed` voxels, or null: isolated returns (vegetation, noise) below that count do
+    // not block. With `level_floor` the band never starts below the point's own
     // height: the rectangles reach twice the disc's radius, where a plane tilted by a step's
     // edge passes far under the floor behind and would count the floor itself.
-    const auto blockingOffset = [&](const std::vector<ColumnOffset>& offsets, bool level_floor) {
+    const auto blockingOffset = [&](const std::vector<ColumnOffset>& offsets, bool level_floor,
+                                    int needed) {
       int found = 0;
       for (const auto& o : offsets) {
         if (!columns.contains(cx + o.dx, cy + o.dy)) continue;
@@ -236,32 +242,34 @@ TerrainAttributes classifyTerrain(const Surface& surface, const SurfaceNormals& 
         const double tilted = z + (gx * o.dx + gy * o.dy) * res;
         const double plane = level_floor ? std::max(tilted, z) : tilted;
         found += columns.countInBand(col, plane + settings.max_step + kEps,
-                                     plane + settings.min_clearance - kEps,
-                                     settings.min_obstacle_voxels - found);
-        if (found >= settings.min_obstacle_voxels) return &o;
+                                     plane + settings.min_clearance - kEps, needed - found);
+        if (found >= needed) return &o;
       }
       return static_cast<const ColumnOffset*>(nullptr);
     };
     // The plane is at least z - |g| r_soft over the disc: nothing above that plus max_step?
     const double lowest_band = z - std::hypot(gx, gy) * r_soft + settings.max_step + kEps;
     const bool clear = max_top[surface.column[i]] <= lowest_band;
-    const ColumnOffset* nearest = clear ? nullptr : blockingOffset(body_offsets, false);
+    const ColumnOffset* nearest =
+        clear ? nullptr : blockingOffset(body_offsets, false, settings.min_obstacle_voxels);
     const double obstacle = nearest ? nearest->distance : kInf;
     a.obstacle_distance[i] = static_cast<float>(obstacle);
 
-    // Support: columns under the inscribed footprint with surface on (about) the same plane.
-    int supported = 0, total = 0;
-    for (const auto& o : support_offsets) {
-      ++total;
-      if (!columns.contains(cx + o.dx, cy + o.dy)) continue;
+    // Ground at an offset: surface on (about) the local plane.
+    const auto groundAt = [&](const ColumnOffset& o) {
+      if (!columns.contains(cx + o.dx, cy + o.dy)) return false;
       const size_t col = columns.index(cx + o.dx, cy + o.dy);
       const double plane = z + (gx * o.dx + gy * o.dy) * res;
       for (uint32_t j = surface.column_begin[col]; j < surface.column_begin[col + 1]; ++j) {
-        if (std::abs(surface.points[j].z() - plane) <= settings.max_step) {
-          ++supported;
-          break;
-        }
+        if (std::abs(surface.points[j].z() - plane) <= settings.max_step) return true;
       }
+      return false;
+    };
+    // Support: the columns under the inscribed footprint with ground.
+    int supported = 0, total = 0;
+    for (const auto& o : support_offsets) {
+      ++total;
+      supported += groundAt(o) ? 1 : 0;
     }
     a.support[i] = static_cast<float>(supported) / static_cast<float>(total);
     const bool supported_enough = supported >= settings.min_support * total - 1e-9;
@@ -286,12 +294,18 @@ TerrainAttributes classifyTerrain(const Surface& surface, const SurfaceNormals& 
                                    body_plane_offsets, chassis_offsets) > underbody_limit + kEps) {
       continue;  // obstacle: the chassis would rest on a bump between the tracks
     }
-    // The rectangles lie in the disc: without min_obstacle_voxels in its band, none is checked
-    // (the level floor moves a rectangle's band up only where the plane dips below the point).
-    for (int k = 0; k < kHeadingBins && heading_footprint && obstacle < kInf; ++k) {
-      if (blockingOffset(rect_offsets[k], true)) {
+    // The rectangles lie in the disc, whose band nothing reaches when the point is clear.
+    for (int k = 0; k < kHeadingBins && heading_footprint && !clear; ++k) {
+      if (blockingOffset(rect_offsets[k], true, settings.heading_obstacle_voxels)) {
         a.blocked_headings[i] |= static_cast<std::uint8_t>(1u << k);
       }
+    }
+    if (settings.track_support) {
+      std::fill(ground_at.begin(), ground_at.end(), -1);
+      a.blocked_headings[i] |= tracks.unsupportedHeadings(settings.max_gap, [&](int k) {
+        if (ground_at[k] < 0) ground_at[k] = groundAt(body_offsets[k]) ? 1 : 0;
+        return ground_at[k] == 1;
+      });
     }
     if (step > step_edge) {
       a.classes[i] = TerrainClass::kStepEdge;

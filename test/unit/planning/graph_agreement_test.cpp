@@ -116,29 +116,18 @@ World realScan() {
   return {"real scan", terrain::loadMap(kRealScan, options), {10.0, -5.0, -0.3}};
 }
 
-// Issue 15's acceptance, not met: 749 of these 800 samples (93.6 %) on the real scan (about
-// 70 s; TP_AGREE_N sets the count; 194 of the first 200, a lucky draw). The misses are chassis
-// contacts beside scan holes, slow drives on rough ground, and starts whose footprint overlaps
-// vegetation (docs/findings.md).
-TEST(GraphAgreement, DISABLED_RealScanAgreesAtLeast95Percent) {
+// Issue 15's acceptance on the real scan: 771 of these 800 samples (96.4 %; 1 917 of 2 000
+// with the next draws), about 70 s; TP_AGREE_N sets the count. 800, because 200 are too few to
+// decide by (their standard deviation is 1.5 % at 95 %). The misses are slow drives on rough
+// ground and chassis contacts beside the building and on the heap (docs/findings.md).
+TEST(GraphAgreement, RealScanAgreesAtLeast95Percent) {
   if (!std::ifstream(kRealScan).good()) GTEST_SKIP() << "real scan not present at " << kRealScan;
   const char* n = std::getenv("TP_AGREE_N");
   const std::size_t samples = n ? std::stoul(n) : 800u;
   const AgreementReport r = runAgreement(realScan(), samples);
   EXPECT_EQ(r.samples, samples);
-  EXPECT_GE(r.progressedFraction(), 0.95);
-}
-
-// The real scan's agreement at its measured level, 93.6 % over 800 samples (40 of these 40
-// progressed and placed; 38 before the heading footprint, 36 before the fine leaf normals), so
-// it does not get worse unnoticed. The bound sits two draws' noise (2 x 3.9 % at 40) below the
-// level.
-TEST(GraphAgreement, RealScanAgreementStaysAtItsMeasuredLevel) {
-  if (!std::ifstream(kRealScan).good()) GTEST_SKIP() << "real scan not present at " << kRealScan;
-  const AgreementReport r = runAgreement(realScan(), 40);
-  EXPECT_EQ(r.samples, 40u);
   EXPECT_GE(r.placedFraction(), 0.95);
-  EXPECT_GE(r.progressedFraction(), 0.85);
+  EXPECT_GE(r.progressedFraction(), 0.95);
 }
 
 }  // namespace

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <functional>
@@ -40,13 +41,18 @@ TEST(HeuristicWorlds, FlatIsWithinFivePercentOfEuclidean) {
     const auto world = terrain::makeBuiltinWorld("flat", res);
     const Heuristic h = buildHeuristic(*world.tree, world.goal, 0.0);
     EXPECT_LT((h.goal() - world.goal).norm(), res);
-    // At the vertices (the lookup returns the label of the nearest one).
+    // At the vertices (the lookup returns the label of the nearest one) but along the map's
+    // edge, where a track has no ground beside it (Surface.ATrackAlongAHoleBlocksItsHeading).
     int checked = 0;
     const auto& pos = h.graph().positions();
+    double x0 = 0, y0 = 0, z0 = 0, x1 = 0, y1 = 0, z1 = 0;
+    world.tree->getMetricMin(x0, y0, z0);
+    world.tree->getMetricMax(x1, y1, z1);
     for (size_t i = 0; i < pos.size(); i += 37) {
       const Eigen::Vector3d p = pos[i].cast<double>();
       const double d = (p - h.goal()).norm();
       if (d < 1.0) continue;  // relative error is meaningless next to the goal
+      if (std::min({p.x() - x0, x1 - p.x(), p.y() - y0, y1 - p.y()}) < 0.5) continue;
       const double v = h.h(p);
       ASSERT_TRUE(std::isfinite(v)) << "at " << p.transpose();
       EXPECT_NEAR(v, d, 0.05 * d) << "at " << p.transpose();
@@ -293,6 +299,7 @@ TEST(HeuristicWorlds, RealScanHasFiniteCostFromOriginToFarGround) {
   if (!std::ifstream(path).good()) GTEST_SKIP() << "real scan not present at " << path;
   terrain::MapLoadOptions options;
   options.resolution = 0.1;
+  options.condition = true;  // as recorded its stray returns block the headings around them
   const auto tree = terrain::loadMap(path, options);
   const auto g = TraversabilityGraph::build(*tree);
   EXPECT_GT(g->numVertices(), 10000u);

@@ -145,6 +145,64 @@ TEST(Surface, AHeadingIsBlockedWhenThePostIsInItsFootprint) {
   EXPECT_EQ(classifyTerrain(surface, normals, columns, s).blocked_headings[v], 0u);
 }
 
+TerrainAttributes classifyWithDefaultRobot(const octomap::OcTree& tree, bool track_support,
+                                           const OccupancyColumns& columns, Surface* surface) {
+  TraversabilitySettings s;
+  s.track_support = track_support;
+  s.footprint_length = 1.2;
+  s.footprint_width = 0.62;
+  s.max_step = 0.25;
+  s.max_gap = 0.55;
+  *surface = extractSurface(tree, columns, s);
+  return classifyTerrain(*surface, estimateNormals(*surface, columns, s), columns, s);
+}
+
+uint32_t pointAt(const Surface& surface, const OccupancyColumns& columns, double x, double y) {
+  int cx = 0, cy = 0;
+  EXPECT_TRUE(columns.columnOf(x, y, &cx, &cy));
+  return surface.column_begin[columns.index(cx, cy)];
+}
+
+// Beside a hole (a scan's shadow, a drop) the half-width disc holds enough ground, but headed
+// along the hole's rim one track has none under it: the robot tips in. Across the rim both
+// tracks find ground behind and ahead of the centre, and a track over a run shorter than
+// max_gap is carried.
+TEST(Surface, ATrackAlongAHoleBlocksItsHeading) {
+  octomap::OcTree tree(0.05);
+  addGround(tree, -2.0, 2.0, -2.0, 0.15);  // nothing beyond y = 0.15
+  finish(tree);
+  const auto columns = OccupancyColumns::fromOctree(tree);
+  Surface surface;
+  const TerrainAttributes a = classifyWithDefaultRobot(tree, true, columns, &surface);
+  const uint32_t rim = pointAt(surface, columns, 0.0, 0.0);
+  ASSERT_TRUE(a.traversable(rim)) << "support " << a.support[rim];
+  EXPECT_TRUE(a.blocked_headings[rim] & (1u << headingBin(0.0)));        // along the rim
+  EXPECT_FALSE(a.blocked_headings[rim] & (1u << headingBin(M_PI / 2)));  // across it
+  const uint32_t inside = pointAt(surface, columns, 0.0, -0.3);
+  EXPECT_EQ(a.blocked_headings[inside], 0u);  // both tracks on the ground at every heading
+  EXPECT_EQ(classifyWithDefaultRobot(tree, false, columns, &surface).blocked_headings[rim], 0u);
+}
+
+// A scan sparser than the voxels leaves every third column empty: each track still finds
+// ground along its whole length, so no heading is blocked.
+TEST(Surface, SparseGroundCarriesBothTracks) {
+  const double res = 0.1;
+  octomap::OcTree tree(res);
+  for (int i = -20; i < 20; ++i) {
+    for (int j = -20; j < 20; ++j) {
+      if ((i + j + 60) % 3 == 0) continue;
+      fillBox(tree, {i * res, j * res, -0.2}, {(i + 1) * res, (j + 1) * res, 0.0});
+    }
+  }
+  finish(tree);
+  const auto columns = OccupancyColumns::fromOctree(tree);
+  Surface surface;
+  const TerrainAttributes a = classifyWithDefaultRobot(tree, true, columns, &surface);
+  const uint32_t v = pointAt(surface, columns, 0.05, 0.05);
+  ASSERT_TRUE(a.traversable(v)) << "support " << a.support[v];
+  EXPECT_EQ(a.blocked_headings[v], 0u);
+}
+
 // Before a 0.25 m step (max_step) the normal leans with the step's edge (24 degrees 0.125 m
 // from it), and its plane extrapolated over the footprint's 0.6 m behind passes 0.27 m under the
 // floor there: the floor itself stood in the body band and blocked the head-on climb (plans on
