@@ -6,6 +6,7 @@
 
 #include "flipper_robot.h"
 #include "physics_test_utils.h"
+#include "tracked_planner/terrain/map_loader.h"
 
 namespace tracked_planner::physics {
 namespace {
@@ -28,10 +29,20 @@ constexpr double kDeg = M_PI / 180.0;
 constexpr double kMaxRoll = 45.0 * kDeg;
 constexpr double kMaxPitch = 50.0 * kDeg;
 
+// A builtin world, or a scan of one (a `scan:` spec) conditioned at 0.05 m as the planner
+// takes sensor maps.
+std::shared_ptr<const octomap::OcTree> terrainOf(const std::string& spec) {
+  if (spec.rfind("scan:", 0) != 0) return test::world(spec);
+  terrain::MapLoadOptions options;
+  options.resolution = 0.05;
+  options.condition = true;
+  return terrain::loadMap(spec, options);
+}
+
 Outcome drive(const std::string& spec, ModelType model, double x, double z, double yaw,
               const std::vector<Command>& commands) {
   const RobotConfig& robot = test::flipperRobot();
-  Simulation sim(test::world(spec), robot.vehicle, model, robot.world);
+  Simulation sim(terrainOf(spec), robot.vehicle, model, robot.world);
   sim.setFlipperTargets(commands.front().front, commands.front().rear);
   sim.placeRobot(x, 0.0, z, yaw);
   Outcome out;
@@ -78,40 +89,41 @@ void expectUpright(const Outcome& o) {
   EXPECT_FALSE(o.chassis_contact);
 }
 
-void stairsUp(ModelType model) {
-  const Outcome o = drive(kStairs, model, 0.5, 0.0, 0.0, kStairsUp);
+void stairsUp(ModelType model, const std::string& scan = "") {
+  const Outcome o = drive(scan + kStairs, model, 0.5, 0.0, 0.0, kStairsUp);
   expectUpright(o);
   EXPECT_GT(o.x, 3.3);  // on the landing
   EXPECT_GT(o.z, 0.85 + 0.8 * kGround);
 }
 
-void stairsDown(ModelType model) {
-  const Outcome o = drive(kStairs, model, 4.0, 0.85, M_PI, kStairsDown);
+void stairsDown(ModelType model, const std::string& scan = "") {
+  const Outcome o = drive(scan + kStairs, model, 4.0, 0.85, M_PI, kStairsDown);
   expectUpright(o);
   EXPECT_LT(o.x, 1.5);  // past the foot of the flight (x = 2 m)
-  EXPECT_LT(o.z, 1.2 * kGround);
+  // A scan's floor voxels hold the points' noise above the floor: their tops are a voxel up.
+  EXPECT_LT(o.z, 1.2 * kGround + (scan.empty() ? 0.0 : 0.05));
 }
 
-void stepOfQuarterMetre(ModelType model) {
-  const Outcome o = drive("step:h=0.25", model, 1.0, 0.0, 0.0, {{0.4, 0.4, 0.6, 0.0, 10.0}});
+void stepOfQuarterMetre(ModelType model, const std::string& scan = "") {
+  const Outcome o = drive(scan + "step:h=0.25", model, 1.0, 0.0, 0.0, {{0.4, 0.4, 0.6, 0.0, 10.0}});
   expectUpright(o);
   EXPECT_GT(o.x, 2.6);
   EXPECT_GT(o.z, 0.25 + 0.8 * kGround);
 }
 
-void notAHalfMetreStep(ModelType model) {
+void notAHalfMetreStep(ModelType model, const std::string& scan = "") {
   // The best it can do: flippers up against the riser, then pressing down to rear up.
   for (const std::vector<Command>& attempt :
        {std::vector<Command>{{0.4, 0.4, 0.6, 0.0, 12.0}},
         std::vector<Command>{{0.4, 0.4, 1.2, 0.0, 5.0}, {0.4, 0.4, 0.0, -0.8, 7.0}}}) {
-    const Outcome o = drive("step:h=0.5", model, 1.0, 0.0, 0.0, attempt);
+    const Outcome o = drive(scan + "step:h=0.5", model, 1.0, 0.0, 0.0, attempt);
     EXPECT_FALSE(o.x > 2.3 && o.z > 0.5) << "got onto the 0.5 m step";
   }
 }
 
-void gap(ModelType model, double width, bool crosses) {
-  const Outcome o =
-      drive("gap:w=" + std::to_string(width), model, 1.0, 0.0, 0.0, {{0.4, 0.4, 0.0, 0.0, 10.0}});
+void gap(ModelType model, double width, bool crosses, const std::string& scan = "") {
+  const Outcome o = drive(scan + "gap:w=" + std::to_string(width), model, 1.0, 0.0, 0.0,
+                          {{0.4, 0.4, 0.0, 0.0, 10.0}});
   if (crosses) {
     expectUpright(o);
     EXPECT_GT(o.x, 2.0 + width + 0.8);
@@ -121,10 +133,10 @@ void gap(ModelType model, double width, bool crosses) {
   }
 }
 
-void ramp(ModelType model, double degrees, bool climbs) {
+void ramp(ModelType model, double degrees, bool climbs, const std::string& scan = "") {
   const double top = 2.0 * std::sin(degrees * kDeg);
-  const Outcome o = drive("ramp:angle=" + std::to_string(degrees) + ",length=2", model, 1.0, 0.0,
-                          0.0, {{0.4, 0.4, 0.0, 0.0, 14.0}});
+  const Outcome o = drive(scan + "ramp:angle=" + std::to_string(degrees) + ",length=2", model, 1.0,
+                          0.0, 0.0, {{0.4, 0.4, 0.0, 0.0, 14.0}});
   if (climbs) {
     expectUpright(o);
     EXPECT_GT(o.z, top + 0.5 * kGround);
@@ -158,6 +170,21 @@ TEST(FlipperClimbing, SurfaceNotAFortyFiveDegreeRamp) {
   ramp(ModelType::kSurface, 45.0, false);
 }
 
+// Issue 15: each world scanned (range noise sigma 10 mm, 10 % dropout, seeded) gives the clean
+// world's outcome, climbs and refusals alike.
+const std::string kScanned = "scan:noise=0.01,dropout=0.1,seed=21:builtin:";
+
+TEST(FlipperClimbing, SurfaceScannedWorldsAsClean) {
+  stairsUp(ModelType::kSurface, kScanned);
+  stairsDown(ModelType::kSurface, kScanned);
+  stepOfQuarterMetre(ModelType::kSurface, kScanned);
+  notAHalfMetreStep(ModelType::kSurface, kScanned);
+  gap(ModelType::kSurface, 0.3, true, kScanned);
+  gap(ModelType::kSurface, 1.4, false, kScanned);
+  ramp(ModelType::kSurface, 30.0, true, kScanned);
+  ramp(ModelType::kSurface, 45.0, false, kScanned);
+}
+
 // The chain model (6 substeps of 20 sweeps, chain ERP 0.95, loops projected past 2.5 mm) takes
 // the step, the ramp, the descent, the 0.3 m gap and the negatives. Known failure: up the
 // staircase it stalls at the first risers (x 1.70 m; docs/findings.md, 2026-12-21 03:55 and
@@ -185,6 +212,9 @@ TEST(FlipperClimbing, ChainThirtyDegreeRamp) {
 }
 TEST(FlipperClimbing, ChainNotAFortyFiveDegreeRamp) {
   ramp(ModelType::kChain, 45.0, false);
+}
+TEST(FlipperClimbing, ChainScannedStepAsClean) {
+  stepOfQuarterMetre(ModelType::kChain, kScanned);  // the ramp too (34 s more: not in the suite)
 }
 
 }  // namespace
