@@ -189,23 +189,25 @@ TerrainAttributes classifyTerrain(const Surface& surface, const SurfaceNormals& 
     if (o.dx % stride == 0 && o.dy % stride == 0) body_plane_offsets.push_back(o);
   }
 
-  // The footprint rectangle per heading bin, its columns nearest first.
+  // The footprint rectangle per heading bin, as indices into body_offsets.
   const bool heading_footprint = settings.heading_footprint;
-  std::vector<std::vector<ColumnOffset>> rect_offsets(kHeadingBins);
+  std::vector<std::vector<int>> rect_members(kHeadingBins);
   for (int k = 0; k < kHeadingBins && heading_footprint; ++k) {
     const double c = std::cos(k * M_PI / kHeadingBins), s = std::sin(k * M_PI / kHeadingBins);
-    for (const auto& o : body_offsets) {
-      const double ex = o.dx * res, ey = o.dy * res;
+    for (size_t j = 0; j < body_offsets.size(); ++j) {
+      const double ex = body_offsets[j].dx * res, ey = body_offsets[j].dy * res;
       if (std::abs(c * ex + s * ey) <= 0.5 * settings.footprint_length + 1e-9 &&
           std::abs(-s * ex + c * ey) <= 0.5 * settings.footprint_width + 1e-9) {
-        rect_offsets[k].push_back(o);
+        rect_members[k].push_back(static_cast<int>(j));
       }
     }
   }
 
   const TrackStrips tracks(settings.footprint_length, settings.footprint_width, res, kHeadingBins,
                            body_offsets);
-  std::vector<std::int8_t> ground_at(body_offsets.size());  // per point: -1 not yet asked
+  // Per point and body offset, asked at most once: -1 not yet asked.
+  std::vector<std::int8_t> ground_at(body_offsets.size());
+  std::vector<int> band_voxels_at(body_offsets.size());
 
   TerrainAttributes a;
   a.blocked_headings.assign(n, 0);
@@ -228,30 +230,32 @@ TerrainAttributes classifyTerrain(const Surface& surface, const SurfaceNormals& 
     const int cy = static_cast<int>(surface.column[i] % ny);
     const double z = surface.points[i].z();
 
-    // The first of `offsets` (in their order) by which the body band over the local plane
-    // holds `needed` voxels, or null: isolated returns (vegetation, noise) below that count do
-    // not block. With `level_floor` the band never starts below the point's own
-    // height: the rectangles reach twice the disc's radius, where a plane tilted by a step's
-    // edge passes far under the floor behind and would count the floor itself.
-    const auto blockingOffset = [&](const std::vector<ColumnOffset>& offsets, bool level_floor,
-                                    int needed) {
+    // Voxels (up to `cap`) of the body band over the plane at offset o. With `level_floor` the
+    // band never starts below the point's own height: the rectangles reach twice the disc's
+    // radius, where a plane tilted by a step's edge passes far under the floor behind and
+    // would count the floor itself.
+    const auto bandVoxels = [&](const ColumnOffset& o, bool level_floor, int cap) {
+      if (!columns.contains(cx + o.dx, cy + o.dy)) return 0;
+      const double tilted = z + (gx * o.dx + gy * o.dy) * res;
+      const double plane = level_floor ? std::max(tilted, z) : tilted;
+      return columns.countInBand(columns.index(cx + o.dx, cy + o.dy),
+                                 plane + settings.max_step + kEps,
+                                 plane + settings.min_clearance - kEps, cap);
+    };
+    // The nearest body offset by which the band holds min_obstacle_voxels voxels, or null:
+    // isolated returns (vegetation, noise) below that count do not block.
+    const auto nearestObstacle = [&]() -> const ColumnOffset* {
       int found = 0;
-      for (const auto& o : offsets) {
-        if (!columns.contains(cx + o.dx, cy + o.dy)) continue;
-        const size_t col = columns.index(cx + o.dx, cy + o.dy);
-        const double tilted = z + (gx * o.dx + gy * o.dy) * res;
-        const double plane = level_floor ? std::max(tilted, z) : tilted;
-        found += columns.countInBand(col, plane + settings.max_step + kEps,
-                                     plane + settings.min_clearance - kEps, needed - found);
-        if (found >= needed) return &o;
+      for (const auto& o : body_offsets) {
+        found += bandVoxels(o, false, settings.min_obstacle_voxels - found);
+        if (found >= settings.min_obstacle_voxels) return &o;
       }
-      return static_cast<const ColumnOffset*>(nullptr);
+      return nullptr;
     };
     // The plane is at least z - |g| r_soft over the disc: nothing above that plus max_step?
-    const double lowest_band = z - std::hypot(gx, gy) * r_soft + settings.max_step + kEps;
-    const bool clear = max_top[surface.column[i]] <= lowest_band;
-    const ColumnOffset* nearest =
-        clear ? nullptr : blockingOffset(body_offsets, false, settings.min_obstacle_voxels);
+    const double top_around = max_top[surface.column[i]];
+    const bool clear = top_around <= z - std::hypot(gx, gy) * r_soft + settings.max_step + kEps;
+    const ColumnOffset* nearest = clear ? nullptr : nearestObstacle();
     const double obstacle = nearest ? nearest->distance : kInf;
     a.obstacle_distance[i] = static_cast<float>(obstacle);
 
@@ -294,10 +298,22 @@ TerrainAttributes classifyTerrain(const Surface& surface, const SurfaceNormals& 
                                    body_plane_offsets, chassis_offsets) > underbody_limit + kEps) {
       continue;  // obstacle: the chassis would rest on a bump between the tracks
     }
-    // The rectangles lie in the disc, whose band nothing reaches when the point is clear.
-    for (int k = 0; k < kHeadingBins && heading_footprint && !clear; ++k) {
-      if (blockingOffset(rect_offsets[k], true, settings.heading_obstacle_voxels)) {
-        a.blocked_headings[i] |= static_cast<std::uint8_t>(1u << k);
+    // The rectangles' level band starts at z + max_step at the lowest: nothing reaches it?
+    if (heading_footprint && top_around > z + settings.max_step + kEps) {
+      const int needed = settings.heading_obstacle_voxels;
+      std::fill(band_voxels_at.begin(), band_voxels_at.end(), -1);
+      for (int k = 0; k < kHeadingBins; ++k) {
+        int found = 0;
+        for (int j : rect_members[k]) {
+          if (band_voxels_at[j] < 0) {
+            band_voxels_at[j] = bandVoxels(body_offsets[j], true, needed);
+          }
+          found += band_voxels_at[j];
+          if (found >= needed) {
+            a.blocked_headings[i] |= static_cast<std::uint8_t>(1u << k);
+            break;
+          }
+        }
       }
     }
     if (settings.track_support) {
