@@ -88,7 +88,7 @@ class ChainTrackModel : public VehicleModel {
     double y;                      ///< the loop's plane at rest
     std::vector<WheelSpec> wheels;
     int element_count;
-    double element_mass, width, tension, drive_torque;
+    double element_mass, width, tension, tensioner_stiffness, drive_torque;
   };
   struct Loop {
     int side = 0;
@@ -134,6 +134,11 @@ class ChainTrackModel : public VehicleModel {
   void applyWarmStart();
   /// @brief Pushes every tensioned idler out along its travel with the loop's pretension.
   void applyPretension();
+  /// @brief The spring tensioners' inner stops (track.tensioner_inner_stop): a frictionless
+  /// contact row pushing each idler that stands inside its built position back out.
+  void addInnerStops();
+  /// @brief How far `loop`'s idler stands out of its built position along its travel (m).
+  static double travelOf(const Loop& loop);
   /// @brief Post-stabilisation (world.chain_projection) of every loop.
   void projectLoops();
   /// @brief Links of `loop` onto its plane with their hinges closed (`positions`), their

@@ -38,6 +38,9 @@ struct TrackParams {
   double tensioner_stiffness = 5e4;
   double tensioner_travel = 0.05;    ///< Constant-force tensioner: the idler's outward travel (m).
   double tensioner_damping = 500.0;  ///< Tensioner damping (N s/m).
+  /// Spring tensioner: a stop at the idler's built position, so loads from the ground push it
+  /// no further in (a unilateral row between idler and carrier while it is inside).
+  bool tensioner_inner_stop = false;
   /// Chain model: gap between a wheel's contact cylinder and the plates wrapped round it (m).
   /// Negative overlaps them: contacts correct only penetration past the world's surface_layer,
   /// so -surface_layer seats the links on their pitch line instead of that much inside it.
@@ -77,6 +80,10 @@ struct FlipperDrive {
   int element_count = 24;      ///< Chain elements per flipper track.
   double element_mass = 0.06;  ///< One element with its grouser (kg).
   double tension = 200.0;      ///< Flipper chain pretension (N).
+  /// Flipper tensioner spring (N/m); negative: the track's `tensioner_stiffness`. A flipper
+  /// loop takes up a third of a main loop's slack against its preload travel (tension /
+  /// stiffness), so it wants a softer spring to keep its pretension.
+  double tensioner_stiffness = -1.0;
   double max_torque = 30.0;    ///< Servo torque limit (N m).
   double max_speed = 0.8;      ///< Servo speed limit (rad/s).
   double servo_gain = 8.0;     ///< Servo speed command per radian of error (1/s).

@@ -51,6 +51,7 @@ ChainTrackModel::ChainTrackModel(OdeWorld& world, OctreeTerrain& terrain,
     s.element_mass = t.element_mass;
     s.width = t.width;
     s.tension = t.tension;
+    s.tensioner_stiffness = t.tensioner_stiffness;
     s.drive_torque = t.max_torque;
   }
   buildPair(main);
@@ -74,6 +75,8 @@ ChainTrackModel::ChainTrackModel(OdeWorld& world, OctreeTerrain& terrain,
       s.element_mass = p.flipper.element_mass;
       s.width = f.width;
       s.tension = p.flipper.tension;
+      s.tensioner_stiffness = p.flipper.tensioner_stiffness < 0.0 ? t.tensioner_stiffness
+                                                                  : p.flipper.tensioner_stiffness;
       s.drive_torque = t.max_torque;
     }
     buildPair(spec);
@@ -144,6 +147,30 @@ void ChainTrackModel::applyPretension() {
   }
 }
 
+void ChainTrackModel::addInnerStops() {
+  for (const LoopPair& pair : pairs_) {
+    for (const Loop& loop : pair.loop) {
+      if (!loop.tensioner || dJointGetType(loop.tensioner) != dJointTypeHinge2) continue;
+      const double travel = travelOf(loop);
+      if (travel >= 0.0) continue;
+      const Eigen::Vector3d n = bodyRotation(loop.carrier) * loop.tensioner_axis;
+      const dReal* at = dBodyGetPosition(loop.idler);
+      // Normal along the travel into the idler (body 1): the row only pushes it out, and
+      // corrects the depth with the world's ERP like any contact.
+      dContact contact{};
+      contact.surface.mode = 0;
+      contact.surface.mu = 0.0;
+      for (int i = 0; i < 3; ++i) {
+        contact.geom.pos[i] = at[i];
+        contact.geom.normal[i] = n[i];
+      }
+      contact.geom.depth = -travel;
+      dJointID joint = dJointCreateContact(world_.world(), world_.stepGroup(), &contact);
+      dJointAttach(joint, loop.idler, loop.carrier);
+    }
+  }
+}
+
 void ChainTrackModel::finishStep() {
   if (world_.settings().chain_projection > 0 && world_.settings().chain_projection_every_substep)
     projectLoops();
@@ -210,8 +237,12 @@ void ChainTrackModel::projectLoop(const Loop& loop, bool positions, bool velocit
   // Links that the ground holds keep their friction when they are left where the solve put
   // them: positions are projected only where the loop has opened past the threshold.
   const double threshold = world_.settings().chain_projection_threshold;
+  // The hinges' own anchor distance too: two neighbours off their plane in opposite senses
+  // open a hinge across it that neither the in-plane gap nor one link's offset shows.
   if (positions && threshold > 0.0 && planar <= threshold &&
-      LoopProjection::maxGap(projected_, half_pitch) <= threshold)
+      LoopProjection::maxGap(projected_, half_pitch) <= threshold &&
+      std::all_of(loop.hinges.begin(), loop.hinges.end(),
+                  [threshold](dJointID h) { return hingeGap(h) <= threshold; }))
     positions = false;
   // Newton on the exact constraints: a step's gaps (< 1 cm) close to 1e-7 m in 2-3 iterations.
   const double raw_gap = positions ? projection_.projectPositions(&projected_, half_pitch, 4, 1e-7)
@@ -344,11 +375,11 @@ std::vector<Eigen::Vector2d> ChainTrackModel::buildLoopBodies(const LoopSpec& sp
         centroid += c / static_cast<double>(centres.size());
       // The idler travels away from the centroid of the axles.
       const Eigen::Vector2d dir = (Eigen::Vector2d(w.x, w.z) - centroid).normalized();
-      if (t.tensioner_stiffness > 0.0) {
+      if (spec.tensioner_stiffness > 0.0) {
         // Spring tensioner: a hinge2 whose suspension (axis 1, the travel) is a spring-damper
         // with its rest point tension/stiffness further out, so the chain built around the
         // nominal idler position starts pretensioned.
-        const double preload = spec.tension / t.tensioner_stiffness;
+        const double preload = spec.tension / spec.tensioner_stiffness;
         const Eigen::Vector3d out(w.x + preload * dir.x(), y, w.z + preload * dir.y());
         dBodySetPosition(wheel.body, out.x(), out.y(), out.z());
         wheel.hinge = dJointCreateHinge2(world_.world(), nullptr);
@@ -360,7 +391,7 @@ std::vector<Eigen::Vector2d> ChainTrackModel::buildLoopBodies(const LoopSpec& sp
         dJointSetHinge2Param(wheel.hinge, dParamLoStop, 0.0);
         dJointSetHinge2Param(wheel.hinge, dParamHiStop, 0.0);
         const double h = world_.settings().step;
-        const double hk = h * t.tensioner_stiffness;
+        const double hk = h * spec.tensioner_stiffness;
         dJointSetHinge2Param(wheel.hinge, dParamSuspensionERP, hk / (hk + t.tensioner_damping));
         dJointSetHinge2Param(wheel.hinge, dParamSuspensionCFM, 1.0 / (hk + t.tensioner_damping));
         dBodySetPosition(wheel.body, w.x, y, w.z);
@@ -383,7 +414,8 @@ std::vector<Eigen::Vector2d> ChainTrackModel::buildLoopBodies(const LoopSpec& sp
         loop->tensioner = wheel.hinge;
         loop->idler = wheel.body;
         loop->tensioner_axis = Eigen::Vector3d(dir.x(), 0.0, dir.y());
-        loop->preload = t.tensioner_stiffness > 0.0 ? spec.tension / t.tensioner_stiffness : 0.0;
+        loop->preload =
+            spec.tensioner_stiffness > 0.0 ? spec.tension / spec.tensioner_stiffness : 0.0;
       }
     } else {
       wheel.hinge = dJointCreateHinge(world_.world(), nullptr);
@@ -485,6 +517,7 @@ void ChainTrackModel::prepareStep() {
   driveFlippers();
   applyWarmStart();
   applyPretension();
+  if (params_.track.tensioner_inner_stop) addInnerStops();
   // Forward track speed turns each sprocket about +y (the bottom run moves backwards); the
   // flippers' belts run with their side's main track.
   for (const LoopPair& pair : pairs_) {
@@ -569,7 +602,10 @@ void ChainTrackModel::planarErrors(double* offset, double* angle) const {
 }
 
 double ChainTrackModel::tensionerTravel(int index) const {
-  const Loop& loop = pairs_[index / 2].loop[index % 2];
+  return travelOf(pairs_[index / 2].loop[index % 2]);
+}
+
+double ChainTrackModel::travelOf(const Loop& loop) {
   if (!loop.tensioner) return 0.0;
   if (dJointGetType(loop.tensioner) == dJointTypePR) return dJointGetPRPosition(loop.tensioner);
   dVector3 a1, a2, axis;

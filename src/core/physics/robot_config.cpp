@@ -98,6 +98,7 @@ const YamlFields<TrackParams>& trackFields() {
     f.add("tensioner_stiffness", &T::tensioner_stiffness);
     f.add("tensioner_damping", &T::tensioner_damping);
     f.add("tensioner_travel", &T::tensioner_travel);
+    f.add("tensioner_inner_stop", &T::tensioner_inner_stop);
     f.add("wheel_clearance", &T::wheel_clearance);
     return f;
   }();
@@ -111,6 +112,7 @@ const YamlFields<FlipperDrive>& flipperFields() {
     f.add("element_count", &F::element_count);
     f.add("element_mass", &F::element_mass);
     f.add("tension", &F::tension);
+    f.add("tensioner_stiffness", &F::tensioner_stiffness);
     f.add("max_torque", &F::max_torque);
     f.add("max_speed", &F::max_speed);
     f.add("servo_gain", &F::servo_gain);

@@ -35,6 +35,7 @@ void validateFlippers(const VehicleParams& p) {
   }
   requirePositive(d.element_mass, "flipper element_mass");
   if (!std::isfinite(d.tension) || d.tension < 0.0) fail("flipper tension must be >= 0");
+  if (!std::isfinite(d.tensioner_stiffness)) fail("flipper tensioner_stiffness must be finite");
   requirePositive(d.max_torque, "flipper max_torque");
   requirePositive(d.max_speed, "flipper max_speed");
   requirePositive(d.servo_gain, "flipper servo_gain");

@@ -73,8 +73,8 @@ TEST(Stability, DISABLED_TenMinutesOfRandomControlsOnRubble) {
 // The drive stays on the map: when the chassis leaves the box around the rubble field it steers
 // back to the field's centre in closed loop (turn in place until the heading error is small,
 // then drive with a proportional correction, backing up when a turn or the drive makes no
-// progress), flippers holding their last random targets, then draws the next random command.
-// The open-loop turn it replaces fell short on rubble and drove off the map at 454.8 s.
+// progress), flippers at the default posture, then draws the next random command. The open-loop
+// turn it replaces fell short on rubble and drove off the map at 454.8 s.
 double randomFlipperDrive(double seconds, unsigned seed) {
   const RobotConfig& robot = test::flipperRobot();
   std::mt19937 rng(seed);
@@ -151,6 +151,9 @@ double randomFlipperDrive(double seconds, unsigned seed) {
   // progress (0.05 rad turned, 0.1 m closed) back up for 1 s.
   const auto steerBack = [&]() {
     ++returns;
+    // Flippers up to the default posture, as a driver turns: spread on rubble they hold the
+    // robot against the turn (with the random targets held, returns took 22 of the first 60 s).
+    sim.setFlipperTargets(robot.vehicle.flipper.default_front, robot.vehicle.flipper.default_rear);
     const double since = t;
     const double check_every = 3.0;
     bool turning = true;
@@ -209,7 +212,7 @@ double randomFlipperDrive(double seconds, unsigned seed) {
 // Issue 16's acceptance for the chain (hinges <= 5 mm, planar <= 3 mm, finite, nothing inside
 // the terrain over ten minutes): about twelve minutes of CPU, so run by hand
 // (--gtest_also_run_disabled_tests); its first minute runs in every build below. Holds with the
-// shipped settings (2026-12-21: hinge 3.62 mm, planar 2.50 mm; docs/findings.md).
+// shipped settings (2026-12-21: hinge 2.50 mm, planar 2.48 mm; docs/findings.md).
 TEST(Stability, DISABLED_TenMinutesWithFlippersOnRubble) {
   randomFlipperDrive(600.0, 4243);
 }
