@@ -5,6 +5,7 @@
 #include <optional>
 #include <sstream>
 
+#include "tracked_planner/common/plane_fit.h"
 #include "tracked_planner/common/status.h"
 #include "tracked_planner/physics/chain_track_model.h"
 #include "tracked_planner/physics/octree_terrain.h"
@@ -40,9 +41,7 @@ std::optional<Eigen::Vector3d> footprintPlane(const OctreeTerrain& terrain, doub
                                               double v0, double v1, double reach) {
   const double res = terrain.tree().getResolution();
   const double c = std::cos(yaw), s = std::sin(yaw);
-  Eigen::Matrix3d ata = Eigen::Matrix3d::Zero();
-  Eigen::Vector3d atb = Eigen::Vector3d::Zero();
-  int count = 0;
+  PlaneFit fit;
   const int nu = std::max(1, static_cast<int>(std::ceil((u1 - u0) / res)));
   const int nv = std::max(1, static_cast<int>(std::ceil((v1 - v0) / res)));
   for (int i = 0; i <= nu; ++i) {
@@ -53,21 +52,14 @@ std::optional<Eigen::Vector3d> footprintPlane(const OctreeTerrain& terrain, doub
       for (double z = ground_z + reach; z >= ground_z - reach; z -= res) {
         const bool occ = terrain.occupied({x + dx, y + dy, z});
         if (occ && free_above) {
-          const double top = res * std::floor(z / res) + res;  // the voxel's top face
-          const Eigen::Vector3d a(1.0, dx, dy);
-          ata += a * a.transpose();
-          atb += a * top;
-          ++count;
+          fit.add(dx, dy, res * std::floor(z / res) + res);  // the voxel's top face
           break;
         }
         free_above = !occ;
       }
     }
   }
-  if (count < 6) return std::nullopt;
-  const Eigen::Vector3d sol = ata.ldlt().solve(atb);
-  if (!sol.allFinite()) return std::nullopt;
-  return sol;
+  return fit.solve();
 }
 
 }  // namespace

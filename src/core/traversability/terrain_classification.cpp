@@ -3,9 +3,11 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 
 #include <Eigen/Dense>
 
+#include "tracked_planner/common/plane_fit.h"
 #include "tracked_planner/traversability/column_offsets.h"
 #include "tracked_planner/traversability/track_strips.h"
 
@@ -22,9 +24,6 @@ double underbodyBump(const Surface& surface, const OccupancyColumns& columns, in
                      const std::vector<ColumnOffset>& plane_offsets,
                      const std::vector<ColumnOffset>& chassis_offsets) {
   const double res = columns.resolution();
-  Eigen::Matrix3d ata = Eigen::Matrix3d::Zero();
-  Eigen::Vector3d atb = Eigen::Vector3d::Zero();
-  int count = 0;
   const auto visit = [&](const std::vector<ColumnOffset>& offsets, auto&& f) {
     for (const auto& o : offsets) {
       if (!columns.contains(cx + o.dx, cy + o.dy)) continue;
@@ -37,15 +36,11 @@ double underbodyBump(const Surface& surface, const OccupancyColumns& columns, in
       }
     }
   };
-  visit(plane_offsets, [&](double dx, double dy, double h) {
-    const Eigen::Vector3d a(1.0, dx, dy);
-    ata += a * a.transpose();
-    atb += a * h;
-    ++count;
-  });
-  if (count < 6) return 0.0;
-  const Eigen::Vector3d p = ata.ldlt().solve(atb);
-  if (!p.allFinite()) return 0.0;
+  PlaneFit fit;
+  visit(plane_offsets, [&](double dx, double dy, double h) { fit.add(dx, dy, h); });
+  const std::optional<Eigen::Vector3d> plane = fit.solve();
+  if (!plane) return 0.0;
+  const Eigen::Vector3d& p = *plane;
   double bump = -std::numeric_limits<double>::infinity();
   visit(chassis_offsets, [&](double dx, double dy, double h) {
     bump = std::max(bump, h - (p.x() + p.y() * dx + p.z() * dy));
