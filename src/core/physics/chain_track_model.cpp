@@ -237,17 +237,16 @@ void ChainTrackModel::projectLoop(const Loop& loop, bool positions, bool velocit
   // Links that the ground holds keep their friction when they are left where the solve put
   // them: positions are projected only where the loop has opened past the threshold.
   const double threshold = world_.settings().chain_projection_threshold;
+  const double raw_gap = LoopProjection::maxGap(projected_, half_pitch);  // as the solve left it
+  raw_hinge_ = std::max(raw_hinge_, raw_gap);
   // The hinges' own anchor distance too: two neighbours off their plane in opposite senses
   // open a hinge across it that neither the in-plane gap nor one link's offset shows.
-  if (positions && threshold > 0.0 && planar <= threshold &&
-      LoopProjection::maxGap(projected_, half_pitch) <= threshold &&
+  if (positions && threshold > 0.0 && planar <= threshold && raw_gap <= threshold &&
       std::all_of(loop.hinges.begin(), loop.hinges.end(),
                   [threshold](dJointID h) { return hingeGap(h) <= threshold; }))
     positions = false;
   // Newton on the exact constraints: a step's gaps (< 1 cm) close to 1e-7 m in 2-3 iterations.
-  const double raw_gap = positions ? projection_.projectPositions(&projected_, half_pitch, 4, 1e-7)
-                                   : LoopProjection::maxGap(projected_, half_pitch);
-  raw_hinge_ = std::max(raw_hinge_, raw_gap);
+  if (positions) projection_.projectPositions(&projected_, half_pitch, 4, 1e-7);
   const Eigen::Vector3d vc(dBodyGetLinearVel(loop.carrier));
   const Eigen::Vector3d wc(dBodyGetAngularVel(loop.carrier));
   if (velocities) {
