@@ -13,8 +13,8 @@ namespace tracked_planner::traversability {
 /// A robot stands on its tracks, so what decides whether it can stand headed along a bin is
 /// where each track finds ground, not how much ground the footprint holds: a track with
 /// ground only ahead of (or only behind) the centre, or over a run longer than the robot
-/// bridges, tips the robot into the hole on that side; sparse ground (every other column,
-/// the real scan's shadows) carries it.
+/// bridges, tips the robot into the hole on that side; sparse ground (every other column
+/// missing) carries it.
 class TrackStrips {
  public:
   /// @brief Strips of a `length` x `width` footprint on a grid of `resolution`, `bins` heading
@@ -23,9 +23,9 @@ class TrackStrips {
               const std::vector<ColumnOffset>& offsets);
 
   /// @brief Bit k set when headed along bin k a track lacks ground at or ahead of the centre,
-  /// or at or behind it, or has a run without ground longer than `max_run` (m). `supported(i)` says
-  /// whether the column at offsets[i] has ground (called at most once per offset, the answer cached
-  /// by the caller if it is costly).
+  /// or at or behind it, or has a run without ground longer than `max_run` (m). `supported(i)`
+  /// says whether the column at offsets[i] has ground; the bins' strips share columns, so it is
+  /// asked more than once per offset (cache it if it is costly).
   template <typename Supported>
   std::uint8_t unsupportedHeadings(double max_run, Supported&& supported) const {
     std::uint8_t blocked = 0;
@@ -42,7 +42,7 @@ class TrackStrips {
               break;
             }
           }
-          const int along = static_cast<int>(b) - strip.centre;
+          const int along = static_cast<int>(b) - centre_;
           if (ground) {
             front = front || along >= 0;
             rear = rear || along <= 0;
@@ -63,9 +63,9 @@ class TrackStrips {
  private:
   struct Strip {
     std::vector<std::vector<int>> buckets;  // offset indices per position along the track
-    int centre = 0;                         // the bucket at the footprint's centre
   };
   double resolution_;
+  int centre_;                              // the bucket at the footprint's centre
   std::vector<std::vector<Strip>> strips_;  // per bin: left and right
 };
 

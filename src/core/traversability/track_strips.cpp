@@ -7,20 +7,20 @@ namespace tracked_planner::traversability {
 
 TrackStrips::TrackStrips(double length, double width, double resolution, int bins,
                          const std::vector<ColumnOffset>& offsets)
-    : resolution_(resolution), strips_(static_cast<size_t>(bins)) {
+    : resolution_(resolution),
+      centre_(static_cast<int>(std::floor(0.5 * length / resolution + 0.5))),
+      strips_(static_cast<size_t>(bins)) {
   // The outer quarter of the width holds the track (and the flipper) on either side; at least
   // one column line wide on coarse grids.
   const double half_width = 0.5 * width;
   const double inner = std::max(half_width - std::max(0.25 * width, resolution), 0.0);
-  const int half_buckets = static_cast<int>(std::floor(0.5 * length / resolution + 0.5));
+  const int half_buckets = centre_;
   for (int k = 0; k < bins; ++k) {
     const double c = std::cos(k * M_PI / bins), s = std::sin(k * M_PI / bins);
     std::vector<Strip>& sides = strips_[static_cast<size_t>(k)];
     sides.resize(2);
-    for (Strip& strip : sides) {
+    for (Strip& strip : sides)
       strip.buckets.resize(static_cast<size_t>(2 * half_buckets + 1));
-      strip.centre = half_buckets;
-    }
     for (size_t i = 0; i < offsets.size(); ++i) {
       const double ex = offsets[i].dx * resolution, ey = offsets[i].dy * resolution;
       const double along = c * ex + s * ey, lateral = -s * ex + c * ey;
