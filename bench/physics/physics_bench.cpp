@@ -2,14 +2,15 @@
 // shipped robots (four flippers, flipper-less) on flat, rubble, stairs and scanned floors (a
 // simulated lidar scan of flat ground, conditioned as the planner loads sensor maps, and the
 // shared real scan when present) side by side, the terrain queries per step, the flipper-less
-// chain with 20/40/80 elements per track, the cost per link and substep, snapshot size, and
-// the cost of a terrain query on maps from 10^3 to 10^6 occupied leaves. Prints a Markdown
-// report on stdout.
+// chain with 20/40/80 elements per track, the cost per link and substep, snapshot size, the
+// traction each model delivers against a riser, and the cost of a terrain query on maps from
+// 10^3 to 10^6 occupied leaves. Prints a Markdown report on stdout.
 #include <time.h>
 #include <unistd.h>
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <functional>
 #include <memory>
@@ -102,6 +103,35 @@ Run measure(const std::shared_ptr<const octomap::OcTree>& map, const RobotConfig
   return r;
 }
 
+// Traction against a riser: the robot drives into a 0.5 m step (its front flippers raised
+// against it hold it off the riser) until every track slips, then the floor's friction over the
+// floor's load, from the solved contact forces over two seconds. The material's mu along the track
+// bounds it.
+void traction(const char* name, const RobotConfig& robot) {
+  const auto map =
+      std::shared_ptr<const octomap::OcTree>(terrain::makeBuiltinWorld("step:h=0.5", 0.05).tree);
+  for (ModelType model : {ModelType::kSurface, ModelType::kChain}) {
+    Simulation sim(map, robot.vehicle, model, robot.world);
+    sim.setFlipperTargets(1.2, 0.0);
+    sim.placeRobot(1.0, 0.0, 0.0, 0.0);
+    sim.setTrackSpeeds(0.4, 0.4);
+    sim.run(4.0);
+    sim.setRecordContactForces(true);
+    sim.run(2.0);
+    Eigen::Vector3d floor = Eigen::Vector3d::Zero();
+    const double floor_top = 0.03;  // contacts on the floor, not on the riser or the step
+    for (const ContactForce& c : sim.contactForces()) {
+      if (!c.other && c.position.z() < floor_top) floor += c.force;
+    }
+    const int ode_steps = static_cast<int>(std::lround(2.0 / sim.stepTime())) *
+                          (model == ModelType::kChain ? robot.world.chain_substeps : 1);
+    floor /= ode_steps;
+    std::printf("| %s | %s | %.1f | %.1f | %.3f | %.2f |\n", name, toString(model).c_str(),
+                floor.z(), floor.x(), floor.x() / floor.z(), robot.world.track_terrain.mu);
+    std::fflush(stdout);
+  }
+}
+
 RobotConfig shipped(const std::string& name) {
   return loadRobotConfig(std::string(TP_SOURCE_DIR) + "/config/" + name);
 }
@@ -169,7 +199,8 @@ void terrainQueries() {
 int main(int argc, char** argv) {
   // bench_physics [SECONDS [WORLD [MODEL [REPEATS]]]]: a world name part and a model keep only
   // those runs of the first table, and skip the rest; REPEATS runs each that often (a profile of
-  // the steps: the worlds are only some metres wide) and reports the last.
+  // the steps: the worlds are only some metres wide) and reports the last. WORLD `traction`
+  // runs the traction table alone.
   const double seconds = argc > 1 ? std::atof(argv[1]) : 10.0;
   const std::string only_world = argc > 2 ? argv[2] : "";
   const std::string only_model = argc > 3 ? argv[3] : "";
@@ -217,6 +248,18 @@ int main(int argc, char** argv) {
   };
   const std::vector<Robot> robots{{"flippers", shipped("robot.yaml")},
                                   {"flipper-less", shipped("robot_flipperless.yaml")}};
+  // The flipper-less robot rears up the riser and falls back: only the flippered one's.
+  const auto tractionTable = [](const Robot& robot) {
+    std::printf(
+        "\n### Traction against a riser (tracks slipping: floor friction over floor load)\n\n");
+    std::printf("| robot | model | floor load (N) | floor friction (N) | ratio | mu |\n");
+    std::printf("|---|---|---:|---:|---:|---:|\n");
+    traction(robot.name, robot.config);
+  };
+  if (only_world == "traction") {
+    tractionTable(robots[0]);
+    return 0;
+  }
   std::printf(
       "### Real-time factor (%.0f s simulated per run, one core, shipped robots side by side)\n\n",
       seconds);
@@ -276,6 +319,7 @@ int main(int argc, char** argv) {
       std::fflush(stdout);
     }
   }
+  tractionTable(robots[0]);
   terrainQueries();
   return 0;
 }

@@ -2,7 +2,10 @@
 
 #include <ode/ode.h>
 #include <Eigen/Core>
+#include <deque>
+#include <vector>
 
+#include "tracked_planner/physics/contact_force.h"
 #include "tracked_planner/physics/world_settings.h"
 
 namespace tracked_planner::physics {
@@ -50,6 +53,14 @@ class OdeWorld {
   /// @brief Contacts used by the last step.
   int lastStepContacts() const { return last_contacts_; }
 
+  /// @brief Records the solved force of every contact from now on (off by default). Joint
+  /// feedback only reads the solve: the motion stays bitwise the same.
+  void setRecordContactForces(bool on) { record_ = on; }
+  /// @brief The contacts of every step since the last clearContactForces(), in creation order.
+  const std::vector<ContactForce>& contactForces() const { return recorded_; }
+  /// @brief Forgets the recorded contacts.
+  void clearContactForces() { recorded_.clear(); }
+
  private:
   WorldSettings settings_;
   dWorldID world_ = nullptr;
@@ -58,6 +69,10 @@ class OdeWorld {
   dJointGroupID step_group_ = nullptr;
   int pending_contacts_ = 0;
   int last_contacts_ = 0;
+  bool record_ = false;
+  std::deque<dJointFeedback> feedback_;  // ODE points into it until the step: never reallocates
+  std::vector<ContactForce> pending_record_;
+  std::vector<ContactForce> recorded_;
 };
 
 }  // namespace tracked_planner::physics

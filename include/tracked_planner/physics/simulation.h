@@ -6,6 +6,7 @@
 #include <octomap/OcTree.h>
 #include <Eigen/Geometry>
 
+#include "tracked_planner/physics/contact_force.h"
 #include "tracked_planner/physics/health.h"
 #include "tracked_planner/physics/vehicle_model.h"
 #include "tracked_planner/physics/vehicle_params.h"
@@ -117,6 +118,13 @@ class Simulation {
   const OctreeTerrain& terrain() const { return *terrain_; }
   /// @brief Contacts (terrain and wheel-chain) used by the last step.
   int lastStepContacts() const;
+  /// @brief Records the solved force of every contact from now on (off by default; the motion
+  /// stays bitwise the same).
+  void setRecordContactForces(bool on);
+  /// @brief The contacts of every ODE step (each chain substep) since the last clear.
+  const std::vector<ContactForce>& contactForces() const;
+  /// @brief Forgets the recorded contacts.
+  void clearContactForces();
 
  private:
   void setBaseline(const Eigen::Isometry3d& base);

@@ -66,6 +66,16 @@ void OdeWorld::addContact(const dContactGeom& geom, dBodyID b1, dBodyID b2,
   dJointID joint = dJointCreateContact(world_, step_group_, &contact);
   dJointAttach(joint, b1, b2);
   ++pending_contacts_;
+  if (record_) {
+    feedback_.emplace_back();
+    dJointSetFeedback(joint, &feedback_.back());
+    ContactForce c;
+    c.position = Eigen::Vector3d(geom.pos[0], geom.pos[1], geom.pos[2]);
+    c.normal = Eigen::Vector3d(geom.normal[0], geom.normal[1], geom.normal[2]);
+    c.body = b1;
+    c.other = b2;
+    pending_record_.push_back(c);
+  }
 }
 
 void OdeWorld::step(unsigned long seed) {
@@ -75,6 +85,13 @@ void OdeWorld::step(unsigned long seed) {
     dRandSetSeed(seed);
   }
   dWorldQuickStep(world_, settings_.step);
+  for (size_t i = 0; i < pending_record_.size(); ++i) {
+    const dJointFeedback& f = feedback_[i];
+    pending_record_[i].force = Eigen::Vector3d(f.f1[0], f.f1[1], f.f1[2]);
+    recorded_.push_back(pending_record_[i]);
+  }
+  pending_record_.clear();
+  feedback_.clear();
   dJointGroupEmpty(step_group_);
   last_contacts_ = pending_contacts_;
   pending_contacts_ = 0;

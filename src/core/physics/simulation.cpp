@@ -411,6 +411,18 @@ int Simulation::lastStepContacts() const {
   return world_->lastStepContacts();
 }
 
+void Simulation::setRecordContactForces(bool on) {
+  world_->setRecordContactForces(on);
+}
+
+const std::vector<ContactForce>& Simulation::contactForces() const {
+  return world_->contactForces();
+}
+
+void Simulation::clearContactForces() {
+  world_->clearContactForces();
+}
+
 Eigen::Isometry3d Simulation::chassisPose() const {
   Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
   const dReal* q = dBodyGetQuaternion(vehicle_model_->chassis());
