@@ -36,9 +36,10 @@ flippers:
 
 # What the terrain graph plans with (mirrors RobotLimits). Footprint and clearance come from
 # the URDF with the flippers at their default posture (1.20 x 0.62 m, 0.32 m high), and so do
-# the chassis underside (underbody_clearance 0.104 m above the grouser tips, underbody_radius
-# 0.269 m); set footprint_length, footprint_width, min_clearance, underbody_clearance or
-# underbody_radius here only to override them (underbody_clearance 0: no underbody check).
+# the chassis underside (underbody_clearance 0.104 m above the grouser tips, underbody_length
+# x underbody_width 0.46 x 0.28 m, underbody_radius 0.269 m); set footprint_length,
+# footprint_width, min_clearance or the underbody_* keys here only to override them
+# (underbody_clearance 0: no underbody check; underbody_radius alone: a disc at every heading).
 # The rest is what the robot can do, from its surface-model climbs
 # (test/unit/physics/flipper_climbing_test):
 limits:

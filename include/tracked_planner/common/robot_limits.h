@@ -32,6 +32,11 @@ struct RobotLimits {
   double underbody_clearance = 0.0;
   /// @brief Horizontal radius of the chassis' underside around the centre (half its diagonal).
   double underbody_radius = 0.0;
+  /// @brief The chassis underside's length (along the tracks) and width: a bump under it blocks
+  /// the headings whose rectangle covers it, not the point. Both 0: the disc of
+  /// underbody_radius blocks the point at every heading.
+  double underbody_length = 0.0;
+  double underbody_width = 0.0;
 };
 
 /// @brief Throws Error(kInvalidInput) "<origin>: limits.<key> ..." naming the first bad value

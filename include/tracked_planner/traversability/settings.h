@@ -36,6 +36,9 @@ struct TraversabilitySettings {
   double underbody_clearance = RobotLimits{}.underbody_clearance;
   /// @brief Horizontal radius of the chassis underside around the centre.
   double underbody_radius = RobotLimits{}.underbody_radius;
+  /// @brief Chassis underside length and width: per-heading underbody rectangles (RobotLimits).
+  double underbody_length = RobotLimits{}.underbody_length;
+  double underbody_width = RobotLimits{}.underbody_width;
 
   /// @brief Fraction of the columns within half the footprint width that must hold surface
   /// near the local plane (within max_step) for the robot to stand; rejects pole and wall tops.

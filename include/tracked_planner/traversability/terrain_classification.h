@@ -61,10 +61,13 @@ struct TerrainAttributes {
 /// the fitted plane keeps ramps and stairs free while walls and tall steps block. Stepped
 /// terrain (a step edge within half the footprint width) tilted past max_stairs_slope_deg
 /// blocks: a flight the robot cannot climb, where a ramp of that tilt would be drivable.
-/// Underbody (when underbody_clearance and underbody_radius are > 0): a surface point within
-/// underbody_radius standing more than max(underbody_clearance, max_step / 2) above the
-/// robot-size plane (least squares over the level's points within half the footprint length)
-/// makes the point an obstacle: the chassis would rest on it between the tracks.
+/// Underbody (when underbody_clearance and underbody_radius are > 0): a surface point standing
+/// more than max(underbody_clearance, max_step / 2) above the robot-size plane (least squares
+/// over the level's points within half the footprint length) under the chassis would carry the
+/// robot on its belly. With underbody_length x underbody_width it blocks the heading bins whose
+/// chassis rectangle (widened to hold the chassis turned across its bin) covers it, and the
+/// point only when every bin is blocked; without them anything within underbody_radius blocks
+/// the point.
 TerrainAttributes classifyTerrain(const Surface& surface, const SurfaceNormals& normals,
                                   const OccupancyColumns& columns,
                                   const TraversabilitySettings& settings);

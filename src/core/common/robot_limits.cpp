@@ -33,6 +33,14 @@ void validate(const RobotLimits& l, const char* origin) {
   checkRange(origin, "footprint_width", l.footprint_width, 0.01, 20.0);
   checkRange(origin, "underbody_clearance", l.underbody_clearance, 0.0, 10.0);
   checkRange(origin, "underbody_radius", l.underbody_radius, 0.0, 10.0);
+  checkRange(origin, "underbody_length", l.underbody_length, 0.0, 20.0);
+  checkRange(origin, "underbody_width", l.underbody_width, 0.0, 20.0);
+  if ((l.underbody_length > 0.0) != (l.underbody_width > 0.0)) {
+    fail(origin, "limits.underbody_length and underbody_width must both be set or both be 0");
+  }
+  if (0.5 * std::hypot(l.underbody_length, l.underbody_width) > l.underbody_radius + 1e-6) {
+    fail(origin, "limits.underbody_length x underbody_width must fit in underbody_radius");
+  }
   if (l.max_stairs_slope_deg > l.max_slope_deg) {
     fail(origin, "limits.max_stairs_slope_deg must not exceed limits.max_slope_deg");
   }

@@ -127,7 +127,7 @@ const YamlFields<FlipperDrive>& flipperFields() {
 struct LimitsYaml {
   RobotLimits capabilities;
   std::optional<double> footprint_length, footprint_width, min_clearance, underbody_clearance,
-      underbody_radius;
+      underbody_radius, underbody_length, underbody_width;
 };
 
 const YamlFields<LimitsYaml>& limitsFields() {
@@ -148,6 +148,9 @@ const YamlFields<LimitsYaml>& limitsFields() {
           [](const YAML::Node& v, L& l) { l.underbody_clearance = v.as<double>(); });
     f.add("underbody_radius",
           [](const YAML::Node& v, L& l) { l.underbody_radius = v.as<double>(); });
+    f.add("underbody_length",
+          [](const YAML::Node& v, L& l) { l.underbody_length = v.as<double>(); });
+    f.add("underbody_width", [](const YAML::Node& v, L& l) { l.underbody_width = v.as<double>(); });
     return f;
   }();
   return table;
@@ -376,6 +379,8 @@ RobotLimits geometryLimits(const VehicleParams& v, RobotLimits capabilities) {
   capabilities.min_clearance = z_max + v.groundOffset();
   capabilities.underbody_clearance = v.chassis_z - 0.5 * v.chassis_height + v.groundOffset();
   capabilities.underbody_radius = 0.5 * std::hypot(v.chassis_length, v.chassis_width);
+  capabilities.underbody_length = v.chassis_length;
+  capabilities.underbody_width = v.chassis_width;
   return capabilities;
 }
 
@@ -398,6 +403,14 @@ RobotConfig loadRobotConfig(const std::string& yaml_path, const std::string& urd
     cfg.limits.underbody_clearance = *file.limits.underbody_clearance;
   }
   if (file.limits.underbody_radius) cfg.limits.underbody_radius = *file.limits.underbody_radius;
+  if (file.limits.underbody_length || file.limits.underbody_width) {
+    cfg.limits.underbody_length = file.limits.underbody_length.value_or(0.0);
+    cfg.limits.underbody_width = file.limits.underbody_width.value_or(0.0);
+  } else if (file.limits.underbody_radius) {
+    // A radius set alone is the disc it names, not the URDF chassis' rectangle.
+    cfg.limits.underbody_length = 0.0;
+    cfg.limits.underbody_width = 0.0;
+  }
   validate(cfg.limits, yaml_path.c_str());
   return cfg;
 }

@@ -54,7 +54,8 @@ void rejectRobotLimits(const YAML::Node& node, const std::string& section,
   if (!node.IsMap()) return;  // the table reports it
   for (const char* key :
        {"max_slope_deg", "max_stairs_slope_deg", "max_step", "max_gap", "min_clearance",
-        "footprint_length", "footprint_width", "underbody_clearance", "underbody_radius"}) {
+        "footprint_length", "footprint_width", "underbody_clearance", "underbody_radius",
+        "underbody_length", "underbody_width"}) {
     if (node[key]) {
       throw Error(Status::kInvalidInput, origin + ": " + qualifiedKey(section, key) +
                                              " is a robot limit: set limits." + key +
@@ -103,6 +104,8 @@ TraversabilitySettings withRobotLimits(TraversabilitySettings s, const RobotLimi
   s.footprint_width = limits.footprint_width;
   s.underbody_clearance = limits.underbody_clearance;
   s.underbody_radius = limits.underbody_radius;
+  s.underbody_length = limits.underbody_length;
+  s.underbody_width = limits.underbody_width;
   validate(s);
   return s;
 }
@@ -118,6 +121,8 @@ RobotLimits robotLimits(const TraversabilitySettings& s) {
   l.footprint_width = s.footprint_width;
   l.underbody_clearance = s.underbody_clearance;
   l.underbody_radius = s.underbody_radius;
+  l.underbody_length = s.underbody_length;
+  l.underbody_width = s.underbody_width;
   return l;
 }
 

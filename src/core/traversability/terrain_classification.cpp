@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numeric>
 #include <optional>
 
 #include <Eigen/Dense>
@@ -15,37 +16,59 @@ namespace tracked_planner::traversability {
 
 namespace {
 
-// Highest surface point under the chassis disc above the robot-size plane: the plane fitted
-// (least squares, z = c + a dx + b dy) to the surface points on this level within
-// `plane_offsets`, the heights taken over `chassis_offsets`. Points on the level lie within
-// `band` of the local plane (gx, gy through z).
-double underbodyBump(const Surface& surface, const OccupancyColumns& columns, int cx, int cy,
-                     double z, double gx, double gy, double band,
-                     const std::vector<ColumnOffset>& plane_offsets,
-                     const std::vector<ColumnOffset>& chassis_offsets) {
+// Heights above the robot-size plane under the chassis: for each of `chassis_offsets`, its
+// highest surface point on this level above the plane fitted (least squares,
+// z = c + a dx + b dy) to the surface points on this level within `plane_offsets` (-inf where
+// there is none). Points on the level lie within `band` of the local plane (gx, gy through z).
+// False when there is no plane.
+bool underbodyHeights(const Surface& surface, const OccupancyColumns& columns, int cx, int cy,
+                      double z, double gx, double gy, double band,
+                      const std::vector<ColumnOffset>& plane_offsets,
+                      const std::vector<ColumnOffset>& chassis_offsets,
+                      std::vector<double>* heights) {
   const double res = columns.resolution();
-  const auto visit = [&](const std::vector<ColumnOffset>& offsets, auto&& f) {
-    for (const auto& o : offsets) {
-      if (!columns.contains(cx + o.dx, cy + o.dy)) continue;
-      const size_t col = columns.index(cx + o.dx, cy + o.dy);
-      const double dx = o.dx * res, dy = o.dy * res;
-      const double plane = z + gx * dx + gy * dy;
-      for (uint32_t j = surface.column_begin[col]; j < surface.column_begin[col + 1]; ++j) {
-        const double zj = surface.points[j].z();
-        if (std::abs(zj - plane) <= band) f(dx, dy, zj - z);
-      }
+  const auto levelPoints = [&](const ColumnOffset& o, auto&& f) {
+    if (!columns.contains(cx + o.dx, cy + o.dy)) return;
+    const size_t col = columns.index(cx + o.dx, cy + o.dy);
+    const double dx = o.dx * res, dy = o.dy * res;
+    const double plane = z + gx * dx + gy * dy;
+    for (uint32_t j = surface.column_begin[col]; j < surface.column_begin[col + 1]; ++j) {
+      const double zj = surface.points[j].z();
+      if (std::abs(zj - plane) <= band) f(dx, dy, zj - z);
     }
   };
   PlaneFit fit;
-  visit(plane_offsets, [&](double dx, double dy, double h) { fit.add(dx, dy, h); });
+  for (const auto& o : plane_offsets)
+    levelPoints(o, [&](double dx, double dy, double h) { fit.add(dx, dy, h); });
   const std::optional<Eigen::Vector3d> plane = fit.solve();
-  if (!plane) return 0.0;
+  if (!plane) return false;
   const Eigen::Vector3d& p = *plane;
-  double bump = -std::numeric_limits<double>::infinity();
-  visit(chassis_offsets, [&](double dx, double dy, double h) {
-    bump = std::max(bump, h - (p.x() + p.y() * dx + p.z() * dy));
-  });
-  return bump;
+  heights->assign(chassis_offsets.size(), -std::numeric_limits<double>::infinity());
+  for (size_t k = 0; k < chassis_offsets.size(); ++k) {
+    double& top = (*heights)[k];
+    levelPoints(chassis_offsets[k], [&](double dx, double dy, double h) {
+      top = std::max(top, h - (p.x() + p.y() * dx + p.z() * dy));
+    });
+  }
+  return true;
+}
+
+// Members (indices into `offsets`) of the length x width rectangle centred on the point in each
+// of the heading bins.
+std::vector<std::vector<int>> rectangleMembers(const std::vector<ColumnOffset>& offsets, double res,
+                                               double length, double width) {
+  std::vector<std::vector<int>> members(kHeadingBins);
+  for (int k = 0; k < kHeadingBins; ++k) {
+    const double c = std::cos(k * M_PI / kHeadingBins), s = std::sin(k * M_PI / kHeadingBins);
+    for (size_t j = 0; j < offsets.size(); ++j) {
+      const double ex = offsets[j].dx * res, ey = offsets[j].dy * res;
+      if (std::abs(c * ex + s * ey) <= 0.5 * length + 1e-9 &&
+          std::abs(-s * ex + c * ey) <= 0.5 * width + 1e-9) {
+        members[static_cast<size_t>(k)].push_back(static_cast<int>(j));
+      }
+    }
+  }
+  return members;
 }
 
 // Sliding-window maximum over one line of `n` values with stride `step` (monotonic deque).
@@ -184,19 +207,31 @@ TerrainAttributes classifyTerrain(const Surface& surface, const SurfaceNormals& 
     if (o.dx % stride == 0 && o.dy % stride == 0) body_plane_offsets.push_back(o);
   }
 
+  // The chassis rectangle per heading bin, as indices into chassis_offsets: a bump under it
+  // blocks those headings only (without a rectangle the disc blocks the point).
+  const bool chassis_rectangles =
+      underbody && settings.underbody_length > 0.0 && settings.underbody_width > 0.0;
+  std::vector<std::vector<int>> chassis_members;
+  if (chassis_rectangles) {
+    // The chassis turned anywhere within its bin (+/- half a bin) stays inside this box.
+    const double half_bin = 0.5 * M_PI / kHeadingBins;
+    const double l = settings.underbody_length, w = settings.underbody_width;
+    chassis_members =
+        rectangleMembers(chassis_offsets, res, l * std::cos(half_bin) + w * std::sin(half_bin),
+                         w * std::cos(half_bin) + l * std::sin(half_bin));
+  } else {
+    chassis_members.emplace_back(chassis_offsets.size());  // the disc, every heading at once
+    std::iota(chassis_members[0].begin(), chassis_members[0].end(), 0);
+  }
+  std::vector<double> underbody_heights;
+  constexpr std::uint8_t kAllHeadings = (1u << kHeadingBins) - 1;
+
   // The footprint rectangle per heading bin, as indices into body_offsets.
   const bool heading_footprint = settings.heading_footprint;
-  std::vector<std::vector<int>> rect_members(kHeadingBins);
-  for (int k = 0; k < kHeadingBins && heading_footprint; ++k) {
-    const double c = std::cos(k * M_PI / kHeadingBins), s = std::sin(k * M_PI / kHeadingBins);
-    for (size_t j = 0; j < body_offsets.size(); ++j) {
-      const double ex = body_offsets[j].dx * res, ey = body_offsets[j].dy * res;
-      if (std::abs(c * ex + s * ey) <= 0.5 * settings.footprint_length + 1e-9 &&
-          std::abs(-s * ex + c * ey) <= 0.5 * settings.footprint_width + 1e-9) {
-        rect_members[k].push_back(static_cast<int>(j));
-      }
-    }
-  }
+  const auto rect_members =
+      heading_footprint
+          ? rectangleMembers(body_offsets, res, settings.footprint_length, settings.footprint_width)
+          : std::vector<std::vector<int>>(kHeadingBins);
 
   const TrackStrips tracks(settings.footprint_length, settings.footprint_width, res, kHeadingBins,
                            body_offsets);
@@ -289,9 +324,27 @@ TerrainAttributes classifyTerrain(const Surface& surface, const SurfaceNormals& 
     if (slope > settings.max_slope_deg || obstacle <= r_hard + 1e-9 || !supported_enough) {
       continue;  // obstacle
     }
-    if (underbody && underbodyBump(surface, columns, cx, cy, z, gx, gy, settings.min_clearance,
-                                   body_plane_offsets, chassis_offsets) > underbody_limit + kEps) {
-      continue;  // obstacle: the chassis would rest on a bump between the tracks
+    if (underbody && underbodyHeights(surface, columns, cx, cy, z, gx, gy, settings.min_clearance,
+                                      body_plane_offsets, chassis_offsets, &underbody_heights)) {
+      // The chassis would rest on a bump between the tracks: at the headings whose chassis
+      // rectangle holds one, or anywhere in the disc without rectangles.
+      const auto bumpIn = [&](const std::vector<int>& members) {
+        return std::any_of(members.begin(), members.end(), [&](int j) {
+          return underbody_heights[static_cast<size_t>(j)] > underbody_limit + kEps;
+        });
+      };
+      std::uint8_t bumped = 0;
+      if (chassis_rectangles) {
+        for (int k = 0; k < kHeadingBins; ++k) {
+          if (bumpIn(chassis_members[static_cast<size_t>(k)])) {
+            bumped |= static_cast<std::uint8_t>(1u << k);
+          }
+        }
+      } else {
+        bumped = bumpIn(chassis_members[0]) ? kAllHeadings : 0;
+      }
+      if (bumped == kAllHeadings) continue;  // obstacle at every heading
+      a.blocked_headings[i] |= bumped;
     }
     // The rectangles' level band starts at z + max_step at the lowest: nothing reaches it?
     if (heading_footprint && top_around > z + settings.max_step + kEps) {

@@ -26,6 +26,8 @@ TEST(RobotLimits, DefaultRobotDerivesItsGeometryFromTheUrdf) {
   // above the grouser tips, its corners 0.269 m from the centre.
   EXPECT_NEAR(l.underbody_clearance, 0.104, 1e-3);
   EXPECT_NEAR(l.underbody_radius, 0.2693, 1e-3);
+  EXPECT_NEAR(l.underbody_length, 0.46, 1e-9);
+  EXPECT_NEAR(l.underbody_width, 0.28, 1e-9);
   // What it climbs in flipper_climbing_test.cpp.
   EXPECT_EQ(l.max_step, 0.25);
   EXPECT_EQ(l.max_gap, 0.55);  // crosses 0.5 m (flipper_planning_test.cpp)
@@ -66,8 +68,14 @@ TEST(RobotLimits, YamlOverridesGeometryAndIsValidated) {
   EXPECT_EQ(l.footprint_length, 1.5);
   EXPECT_NEAR(l.footprint_width, 0.62, 1e-9);  // still the URDF's
   EXPECT_EQ(load("  underbody_clearance: 0.0\n").underbody_clearance, 0.0);
+  const RobotLimits disc = load("  underbody_radius: 0.2\n");  // a disc, not the URDF's box
+  EXPECT_EQ(disc.underbody_radius, 0.2);
+  EXPECT_EQ(disc.underbody_length, 0.0);
+  EXPECT_EQ(disc.underbody_width, 0.0);
   for (const char* bad : {"  max_step: 0.5\n",             // not below the 0.32 m clearance
                           "  underbody_clearance: 0.4\n",  // not below the clearance
+                          "  underbody_length: 0.4\n",     // without its width
+                          "  underbody_length: 0.6\n  underbody_width: 0.4\n",  // outside the disc
                           "  max_slope_deg: 95\n", "  max_stairs_slope_deg: 50\n",
                           "  footprint_width: 2.0\n", "  max_stepp: 0.1\n", "  max_step: abc\n"}) {
     try {

@@ -118,9 +118,9 @@ TEST(RobotLimits, ComeFromTheRobotNotTheHeuristicFile) {
   EXPECT_EQ(s.max_step, 0.25);
   EXPECT_EQ(s.footprint_width, 0.62);
   EXPECT_EQ(robotLimits(s).min_clearance, flipperRobot().min_clearance);
-  for (const char* key :
-       {"max_step", "max_slope_deg", "max_stairs_slope_deg", "min_clearance", "footprint_length",
-        "footprint_width", "underbody_clearance", "underbody_radius"}) {
+  for (const char* key : {"max_step", "max_slope_deg", "max_stairs_slope_deg", "min_clearance",
+                          "footprint_length", "footprint_width", "underbody_clearance",
+                          "underbody_radius", "underbody_length", "underbody_width"}) {
     try {
       traversabilitySettingsFromYaml(YAML::Load(std::string(key) + ": 0.3"));
       ADD_FAILURE() << key << " was accepted";

@@ -145,6 +145,42 @@ TEST(Surface, AHeadingIsBlockedWhenThePostIsInItsFootprint) {
   EXPECT_EQ(classifyTerrain(surface, normals, columns, s).blocked_headings[v], 0u);
 }
 
+// The underbody check per heading: a 0.15 m block 0.2-0.25 m ahead of a point (above the
+// chassis' 0.125 m limit, below max_step) lies under the 0.46 x 0.28 m chassis headed at it
+// (within its bin: 0.51 x 0.36 m), not under the chassis turned across it; the disc of the
+// chassis' half diagonal would block the point.
+TEST(Surface, AnUnderbodyBumpBlocksTheHeadingsWhoseChassisCoversIt) {
+  const double res = 0.05;
+  octomap::OcTree tree(res);
+  addGround(tree, -2.0, 2.0, -2.0, 2.0);
+  fillBox(tree, {0.225, -0.025, 0.0}, {0.275, 0.025, 0.15});
+  finish(tree);
+  TraversabilitySettings s;
+  s.max_step = 0.25;
+  s.min_clearance = 0.32;
+  s.footprint_length = 1.2;
+  s.footprint_width = 0.62;
+  s.underbody_clearance = 0.104;
+  s.underbody_radius = 0.2693;
+  s.underbody_length = 0.46;
+  s.underbody_width = 0.28;
+  const auto columns = OccupancyColumns::fromOctree(tree);
+  const Surface surface = extractSurface(tree, columns, s);
+  const SurfaceNormals normals = estimateNormals(surface, columns, s);
+  int cx = 0, cy = 0;
+  ASSERT_TRUE(columns.columnOf(0.0, 0.0, &cx, &cy));
+  const uint32_t v = surface.column_begin[columns.index(cx, cy)];
+  const TerrainAttributes a = classifyTerrain(surface, normals, columns, s);
+  EXPECT_TRUE(a.traversable(v));
+  EXPECT_TRUE(a.blocked_headings[v] & (1u << headingBin(0.0)));        // over the block
+  EXPECT_FALSE(a.blocked_headings[v] & (1u << headingBin(M_PI / 2)));  // beside it
+  s.underbody_length = 0.0;
+  s.underbody_width = 0.0;
+  EXPECT_FALSE(classifyTerrain(surface, normals, columns, s).traversable(v));
+  s.underbody_clearance = 0.0;  // no underbody check
+  EXPECT_EQ(classifyTerrain(surface, normals, columns, s).blocked_headings[v], 0u);
+}
+
 TerrainAttributes classifyWithDefaultRobot(const octomap::OcTree& tree, bool track_support,
                                            const OccupancyColumns& columns, Surface* surface) {
   TraversabilitySettings s;
