@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "test_robots.h"
 #include "test_worlds.h"
 #include "tracked_planner/common/status.h"
 #include "tracked_planner/traversability/normal_estimation.h"
@@ -155,15 +156,7 @@ TEST(Surface, AnUnderbodyBumpBlocksTheHeadingsWhoseChassisCoversIt) {
   addGround(tree, -2.0, 2.0, -2.0, 2.0);
   fillBox(tree, {0.225, -0.025, 0.0}, {0.275, 0.025, 0.15});
   finish(tree);
-  TraversabilitySettings s;
-  s.max_step = 0.25;
-  s.min_clearance = 0.32;
-  s.footprint_length = 1.2;
-  s.footprint_width = 0.62;
-  s.underbody_clearance = 0.104;
-  s.underbody_radius = 0.2693;
-  s.underbody_length = 0.46;
-  s.underbody_width = 0.28;
+  TraversabilitySettings s = withRobotLimits({}, test::flipperRobot());
   const auto columns = OccupancyColumns::fromOctree(tree);
   const Surface surface = extractSurface(tree, columns, s);
   const SurfaceNormals normals = estimateNormals(surface, columns, s);

@@ -19,6 +19,8 @@ inline RobotLimits flipperRobot() {
   l.min_clearance = 0.3199;
   l.underbody_clearance = 0.104;
   l.underbody_radius = 0.2693;
+  l.underbody_length = 0.46;
+  l.underbody_width = 0.28;
   return l;
 }
 
