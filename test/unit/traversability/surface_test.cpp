@@ -117,6 +117,25 @@ TEST(Surface, NormalsAndClassesOnARampAndAWall) {
   EXPECT_NE(a.classes[vertexAt(-1.1, 0.0)], TerrainClass::kObstacle);  // half a width away
 }
 
+// A tree's columns, surface and normals under `s`, and its surface point at (x, y).
+struct Scene {
+  Scene(const octomap::OcTree& tree, const TraversabilitySettings& s, double x, double y)
+      : columns(OccupancyColumns::fromOctree(tree)),
+        surface(extractSurface(tree, columns, s)),
+        normals(estimateNormals(surface, columns, s)) {
+    int cx = 0, cy = 0;
+    EXPECT_TRUE(columns.columnOf(x, y, &cx, &cy));
+    point = surface.column_begin[columns.index(cx, cy)];
+  }
+  TerrainAttributes classify(const TraversabilitySettings& s) const {
+    return classifyTerrain(surface, normals, columns, s);
+  }
+  OccupancyColumns columns;
+  Surface surface;
+  SurfaceNormals normals;
+  uint32_t point = 0;
+};
+
 // The footprint rectangle along a heading: a post 0.4-0.6 m ahead of a point is outside the
 // half-width disc (the point stays traversable) but inside the 1.2 m footprint headed at it,
 // so that heading is blocked and the one across it is not.
@@ -130,20 +149,16 @@ TEST(Surface, AHeadingIsBlockedWhenThePostIsInItsFootprint) {
   s.heading_footprint = true;
   s.footprint_length = 1.2;
   s.footprint_width = 0.62;
-  const auto columns = OccupancyColumns::fromOctree(tree);
-  const Surface surface = extractSurface(tree, columns, s);
-  const SurfaceNormals normals = estimateNormals(surface, columns, s);
-  int cx = 0, cy = 0;
-  ASSERT_TRUE(columns.columnOf(0.0, 0.0, &cx, &cy));
-  const uint32_t v = surface.column_begin[columns.index(cx, cy)];
-  const TerrainAttributes a = classifyTerrain(surface, normals, columns, s);
+  const Scene scene(tree, s, 0.0, 0.0);
+  const uint32_t v = scene.point;
+  const TerrainAttributes a = scene.classify(s);
   EXPECT_TRUE(a.traversable(v));
   EXPECT_TRUE(a.blocked_headings[v] & (1u << headingBin(0.0)));        // towards the post
   EXPECT_TRUE(a.blocked_headings[v] & (1u << headingBin(M_PI)));       // backing onto it
   EXPECT_FALSE(a.blocked_headings[v] & (1u << headingBin(M_PI / 2)));  // across it
   EXPECT_EQ(headingBin(-M_PI / 2), headingBin(M_PI / 2));
   s.heading_footprint = false;
-  EXPECT_EQ(classifyTerrain(surface, normals, columns, s).blocked_headings[v], 0u);
+  EXPECT_EQ(scene.classify(s).blocked_headings[v], 0u);
 }
 
 // The underbody check per heading: a 0.15 m block 0.2-0.25 m ahead of a point (above the
@@ -157,21 +172,17 @@ TEST(Surface, AnUnderbodyBumpBlocksTheHeadingsWhoseChassisCoversIt) {
   fillBox(tree, {0.225, -0.025, 0.0}, {0.275, 0.025, 0.15});
   finish(tree);
   TraversabilitySettings s = withRobotLimits({}, test::flipperRobot());
-  const auto columns = OccupancyColumns::fromOctree(tree);
-  const Surface surface = extractSurface(tree, columns, s);
-  const SurfaceNormals normals = estimateNormals(surface, columns, s);
-  int cx = 0, cy = 0;
-  ASSERT_TRUE(columns.columnOf(0.0, 0.0, &cx, &cy));
-  const uint32_t v = surface.column_begin[columns.index(cx, cy)];
-  const TerrainAttributes a = classifyTerrain(surface, normals, columns, s);
+  const Scene scene(tree, s, 0.0, 0.0);
+  const uint32_t v = scene.point;
+  const TerrainAttributes a = scene.classify(s);
   EXPECT_TRUE(a.traversable(v));
   EXPECT_TRUE(a.blocked_headings[v] & (1u << headingBin(0.0)));        // over the block
   EXPECT_FALSE(a.blocked_headings[v] & (1u << headingBin(M_PI / 2)));  // beside it
   s.underbody_length = 0.0;
   s.underbody_width = 0.0;
-  EXPECT_FALSE(classifyTerrain(surface, normals, columns, s).traversable(v));
+  EXPECT_FALSE(scene.classify(s).traversable(v));
   s.underbody_clearance = 0.0;  // no underbody check
-  EXPECT_EQ(classifyTerrain(surface, normals, columns, s).blocked_headings[v], 0u);
+  EXPECT_EQ(scene.classify(s).blocked_headings[v], 0u);
 }
 
 TerrainAttributes classifyWithDefaultRobot(const octomap::OcTree& tree, bool track_support,
