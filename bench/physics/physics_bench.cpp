@@ -99,7 +99,7 @@ Run measure(const std::shared_ptr<const octomap::OcTree>& map, const RobotConfig
   r.tested = static_cast<double>(q1.leaves_tested - q0.leaves_tested) / steps;
   r.snapshot_bytes = sim.snapshotSize() * sizeof(double);
   r.links = model == ModelType::kChain ? chainLinks(robot.vehicle) : 0;
-  r.substeps = model == ModelType::kChain ? robot.world.chain_substeps : 1;
+  r.substeps = sim.substeps();
   return r;
 }
 
@@ -123,8 +123,7 @@ void traction(const char* name, const RobotConfig& robot) {
     for (const ContactForce& c : sim.contactForces()) {
       if (!c.other && c.position.z() < floor_top) floor += c.force;
     }
-    const int ode_steps = static_cast<int>(std::lround(2.0 / sim.stepTime())) *
-                          (model == ModelType::kChain ? robot.world.chain_substeps : 1);
+    const int ode_steps = static_cast<int>(std::lround(2.0 / sim.stepTime())) * sim.substeps();
     floor /= ode_steps;
     std::printf("| %s | %s | %.1f | %.1f | %.3f | %.2f |\n", name, toString(model).c_str(),
                 floor.z(), floor.x(), floor.x() / floor.z(), robot.world.track_terrain.mu);

@@ -116,6 +116,8 @@ class Simulation {
   const VehicleModel& vehicleModel() const { return *vehicle_model_; }
   /// @brief The terrain geom (statistics).
   const OctreeTerrain& terrain() const { return *terrain_; }
+  /// @brief ODE steps per step(): chain_substeps for the chain model, 1 for the surface model.
+  int substeps() const { return substeps_; }
   /// @brief Contacts (terrain and wheel-chain) used by the last step.
   int lastStepContacts() const;
   /// @brief Records the solved force of every contact from now on (off by default; the motion

@@ -60,7 +60,7 @@ TEST_P(ContactForces, TheFloorCarriesTheSettledRobotsWeight) {
   const int steps = 100;
   for (int i = 0; i < steps; ++i)
     sim.step();
-  const int ode_steps = steps * (GetParam() == ModelType::kChain ? robot.world.chain_substeps : 1);
+  const int ode_steps = steps * sim.substeps();
   Eigen::Vector3d terrain = Eigen::Vector3d::Zero();
   for (const ContactForce& c : sim.contactForces()) {
     if (!c.other) terrain += c.force;
