@@ -5,6 +5,7 @@
 #include <limits>
 #include <numeric>
 #include <optional>
+#include <utility>
 
 #include <Eigen/Dense>
 
@@ -207,24 +208,26 @@ TerrainAttributes classifyTerrain(const Surface& surface, const SurfaceNormals& 
     if (o.dx % stride == 0 && o.dy % stride == 0) body_plane_offsets.push_back(o);
   }
 
-  // The chassis rectangle per heading bin, as indices into chassis_offsets: a bump under it
-  // blocks those headings only (without a rectangle the disc blocks the point).
-  const bool chassis_rectangles =
-      underbody && settings.underbody_length > 0.0 && settings.underbody_width > 0.0;
-  std::vector<std::vector<int>> chassis_members;
-  if (chassis_rectangles) {
+  // Where under the chassis a bump blocks which headings, as indices into chassis_offsets: the
+  // chassis rectangle of each heading bin, or without a rectangle the disc for every heading.
+  constexpr std::uint8_t kAllHeadings = (1u << kHeadingBins) - 1;
+  std::vector<std::pair<std::uint8_t, std::vector<int>>> chassis_areas;
+  if (underbody && settings.underbody_length > 0.0 && settings.underbody_width > 0.0) {
     // The chassis turned anywhere within its bin (+/- half a bin) stays inside this box.
     const double half_bin = 0.5 * M_PI / kHeadingBins;
     const double l = settings.underbody_length, w = settings.underbody_width;
-    chassis_members =
+    const auto members =
         rectangleMembers(chassis_offsets, res, l * std::cos(half_bin) + w * std::sin(half_bin),
                          w * std::cos(half_bin) + l * std::sin(half_bin));
+    for (int k = 0; k < kHeadingBins; ++k)
+      chassis_areas.emplace_back(static_cast<std::uint8_t>(1u << k),
+                                 members[static_cast<size_t>(k)]);
   } else {
-    chassis_members.emplace_back(chassis_offsets.size());  // the disc, every heading at once
-    std::iota(chassis_members[0].begin(), chassis_members[0].end(), 0);
+    std::vector<int> disc(chassis_offsets.size());
+    std::iota(disc.begin(), disc.end(), 0);
+    chassis_areas.emplace_back(kAllHeadings, std::move(disc));
   }
   std::vector<double> underbody_heights;
-  constexpr std::uint8_t kAllHeadings = (1u << kHeadingBins) - 1;
 
   // The footprint rectangle per heading bin, as indices into body_offsets.
   const bool heading_footprint = settings.heading_footprint;
@@ -326,22 +329,15 @@ TerrainAttributes classifyTerrain(const Surface& surface, const SurfaceNormals& 
     }
     if (underbody && underbodyHeights(surface, columns, cx, cy, z, gx, gy, settings.min_clearance,
                                       body_plane_offsets, chassis_offsets, &underbody_heights)) {
-      // The chassis would rest on a bump between the tracks: at the headings whose chassis
-      // rectangle holds one, or anywhere in the disc without rectangles.
-      const auto bumpIn = [&](const std::vector<int>& members) {
-        return std::any_of(members.begin(), members.end(), [&](int j) {
-          return underbody_heights[static_cast<size_t>(j)] > underbody_limit + kEps;
-        });
-      };
+      // The chassis would rest on a bump between the tracks at the headings of an area
+      // holding one.
       std::uint8_t bumped = 0;
-      if (chassis_rectangles) {
-        for (int k = 0; k < kHeadingBins; ++k) {
-          if (bumpIn(chassis_members[static_cast<size_t>(k)])) {
-            bumped |= static_cast<std::uint8_t>(1u << k);
-          }
+      for (const auto& [headings, members] : chassis_areas) {
+        if (std::any_of(members.begin(), members.end(), [&](int j) {
+              return underbody_heights[static_cast<size_t>(j)] > underbody_limit + kEps;
+            })) {
+          bumped |= headings;
         }
-      } else {
-        bumped = bumpIn(chassis_members[0]) ? kAllHeadings : 0;
       }
       if (bumped == kAllHeadings) continue;  // obstacle at every heading
       a.blocked_headings[i] |= bumped;
