@@ -16,18 +16,18 @@ track:
   max_torque: 60.0           # sprocket motor torque limit (N m)
   max_acceleration: 2.0      # drive controller ramp of the track speed (m/s^2); 0 = none
   max_backbend: 0.15         # largest backward bend between two links (rad)
-  tension: 600.0             # chain pretension: the idler's tensioner force at its built position (N)
-  tensioner_stiffness: 5.0e4 # tensioner spring (N/m); 0 = constant-force tensioner (docs/findings.md)
+  tension: 350.0             # chain pretension: the idler's tensioner force at its built position (N)
+  tensioner_stiffness: 1.0e4 # tensioner spring (N/m); 0 = constant-force tensioner (docs/findings.md)
   tensioner_damping: 500.0   # tensioner damping (N s/m)
   tensioner_travel: 0.05     # constant-force tensioner only: idler travel out of its built position (m)
-  tensioner_inner_stop: false # spring tensioner: stop the idler at its built position (ground loads push it in)
-  wheel_clearance: 5.0e-4    # chain: wheel contact cylinder inside the wrapped plates (m); -surface_layer seats them on the pitch line
+  tensioner_inner_stop: true # spring tensioner: stop the idler at its built position (ground loads push it in)
+  wheel_clearance: -2.0e-3   # chain: wheel contact cylinder inside the wrapped plates (m); -surface_layer seats them on the pitch line
 
 flippers:
   element_count: 24          # chain elements per flipper track
   element_mass: 0.04         # one element with its grouser (kg)
   tension: 200.0             # flipper chain pretension: the tip wheel's tensioner force (N)
-  tensioner_stiffness: -1.0  # flipper tensioner spring (N/m); negative: the track's
+  tensioner_stiffness: 3.0e3  # flipper tensioner spring (N/m); negative: the track's
   max_torque: 30.0           # servo torque limit (N m)
   max_speed: 0.8             # servo speed limit (rad/s)
   servo_gain: 8.0            # servo speed command per radian of error (1/s)

@@ -423,9 +423,12 @@ std::vector<Eigen::Vector2d> ChainTrackModel::buildLoopBodies(const LoopSpec& sp
       dJointSetHingeAxis(wheel.hinge, 0.0, 1.0, 0.0);
       if (w.role == WheelRole::kSprocket) {
         loop->sprocket = wheel.hinge;
-        // Bottom runs are driven at the contact radius, wrapped elements at the pitch radius;
-        // the chain runs between the two (measured on flat ground), so convert with their mean.
-        loop->drive_radius = 0.5 * (contact_radius + pitch_radius);
+        // Links seated on their pitch line (no wheel clearance) wrap the sprocket there and
+        // run at its pitch radius. With clearance, bottom runs are driven at the contact radius
+        // and wrapped elements at the pitch radius: the chain runs between the two (measured
+        // on flat ground), so convert with their mean.
+        loop->drive_radius =
+            t.wheel_clearance <= 0.0 ? pitch_radius : 0.5 * (contact_radius + pitch_radius);
         dJointSetHingeParam(wheel.hinge, dParamFMax, spec.drive_torque);
         dJointSetHingeParam(wheel.hinge, dParamVel, 0.0);
       }

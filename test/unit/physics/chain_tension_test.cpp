@@ -41,31 +41,19 @@ void expectPretensionCarried(const RobotConfig& robot) {
   }
 }
 
-// The shipped robot's spring tensioners. Known failure: 110-125 N of 600 (main), 8-13 N of 200
-// (flippers): the links sink 2.5 mm into the wheels and the hinges stand open, together more
-// than the springs' preload travel (12 / 4 mm); docs/findings.md, 2026-12-16 19:15. The
-// variant below carries it, but the taut chain stalls on the 30 degree ramp (2026-12-21 06:55).
-TEST(ChainTension, DISABLED_SettledOnFlatTheChainCarriesThePretension) {
+// The shipped robot's spring tensioners (350 N main, 200 N flippers on springs of 10 000 /
+// 3 000 N/m, links seated on their pitch line, idlers stopped at their built positions):
+// 289-298 N and 165-184 N settled (the bounds 280 / 160).
+TEST(ChainTension, SettledOnFlatTheChainCarriesThePretension) {
   expectPretensionCarried(test::flipperRobot());
 }
 
-// Softer springs (10 000 N/m, the flippers 2 500: preload travel 60 / 80 mm) with the links
-// seated on their pitch line and the idlers stopped at their built positions carry it: 495 /
-// 505 N and 160-188 N (the bounds 480 / 160).
-TEST(ChainTension, SofterSpringsWithSeatedLinksCarryThePretension) {
-  RobotConfig robot = test::flipperRobot();
-  robot.vehicle.track.tensioner_stiffness = 1e4;
-  robot.vehicle.flipper.tensioner_stiffness = 2.5e3;
-  robot.vehicle.track.tensioner_inner_stop = true;
-  robot.vehicle.track.wheel_clearance = -2e-3;
-  expectPretensionCarried(robot);
-}
-
-// A constant-force tensioner (tensioner_stiffness 0) holds it: the idler moves out by what the
-// sinking and the hinges take up, and the chain carries the force.
+// Constant-force tensioners (tensioner_stiffness 0, main tracks and flippers) hold it: the
+// idler moves out by what the sinking and the hinges take up, and the chain carries the force.
 TEST(ChainTension, ConstantForceTensionersAreCarriedSettled) {
   RobotConfig robot = test::flipperRobot();
   robot.vehicle.track.tensioner_stiffness = 0.0;
+  robot.vehicle.flipper.tensioner_stiffness = 0.0;
   expectPretensionCarried(robot);
 }
 
