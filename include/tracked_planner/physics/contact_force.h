@@ -13,6 +13,7 @@ struct ContactForce {
   Eigen::Vector3d force = Eigen::Vector3d::Zero();     ///< Force on `body` (N, world).
   dBodyID body = nullptr;   ///< The robot body (b1 of OdeWorld::addContact).
   dBodyID other = nullptr;  ///< The other robot body; null for the terrain.
+  dGeomID geom = nullptr;   ///< The geom of `body` in contact.
 };
 
 }  // namespace tracked_planner::physics

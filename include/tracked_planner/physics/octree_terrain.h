@@ -29,7 +29,13 @@ class OctreeTerrain {
   enum class NormalMode {
     kKeepRobotFaces,  ///< Robot box faces keep their normal, voxel faces get the surface normal.
     kSurface,         ///< Always the surface normal: small features (grousers) see a smooth map.
+    /// The surface normal, except on the nosing of a riser at least kEdgeRiserCells tall, where
+    /// robot box faces keep theirs: grousers hook a step's edge, not a ramp's voxel staircase.
+    kSurfaceExceptEdges,
   };
+  /// @brief Riser height (cells, the nosing's own included) that makes a voxel edge a real
+  /// edge for NormalMode::kSurfaceExceptEdges: a 30 or 45 degree ramp's voxel steps are one.
+  static constexpr int kEdgeRiserCells = 3;
   /// @brief Counters for the benchmark.
   struct Stats {
     std::uint64_t queries = 0;
@@ -109,6 +115,9 @@ class OctreeTerrain {
                               const octomap::OcTreeKey& hi);
   /// The cached surface normal of a leaf (computed on first use; the reference stays valid).
   const Eigen::Vector3d& cachedNormal(const Eigen::Vector3d& centre, double size, unsigned depth);
+  /// True if the finest cell under the contact point `pos` (surface normal `surface`) is the
+  /// nosing of a riser of at least kEdgeRiserCells cells facing the normal's horizontal part.
+  bool atRiserEdge(const dReal pos[3], const Eigen::Vector3d& surface) const;
   // The normal of the plane fitted to the column tops around a floor leaf, if it is one.
   std::optional<Eigen::Vector3d> floorNormal(const Eigen::Vector3d& centre, double size) const;
 

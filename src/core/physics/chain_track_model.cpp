@@ -557,8 +557,8 @@ void ChainTrackModel::prepareStep() {
         for (dGeomID g : {e.grouser, e.plate}) {
           if (!g) continue;
           // Grousers are smaller than a voxel: they must not hook the voxel staircase of a
-          // slope.
-          terrain_.setNormalMode(g == e.grouser ? OctreeTerrain::NormalMode::kSurface
+          // slope, only real edges.
+          terrain_.setNormalMode(g == e.grouser ? OctreeTerrain::NormalMode::kSurfaceExceptEdges
                                                 : OctreeTerrain::NormalMode::kKeepRobotFaces);
           const int n = terrainContacts(g);
           if (n > 0) addTerrainContacts(n, e.body, ws.track_terrain, &along);

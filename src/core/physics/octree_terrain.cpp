@@ -219,6 +219,26 @@ bool OctreeTerrain::occupied(const Eigen::Vector3d& p) const {
   return node && tree_->isNodeOccupied(node);
 }
 
+bool OctreeTerrain::atRiserEdge(const dReal pos[3], const Eigen::Vector3d& surface) const {
+  // The riser faces the grid axis nearest the normal's horizontal part; a flat top has none.
+  const int axis = std::abs(surface.x()) >= std::abs(surface.y()) ? 0 : 1;
+  if (std::abs(surface[axis]) < 0.2) return false;
+  const double r = tree_->getResolution();
+  // The cell the contact lies on: a quarter cell into the solid along the normal.
+  const octomap::OcTreeKey key =
+      tree_->coordToKey(pos[0] - 0.25 * r * surface.x(), pos[1] - 0.25 * r * surface.y(),
+                        pos[2] - 0.25 * r * surface.z());
+  const Eigen::Vector3d cell(tree_->keyToCoord(key[0]), tree_->keyToCoord(key[1]),
+                             tree_->keyToCoord(key[2]));
+  if (!occupied(cell) || occupied(cell + Eigen::Vector3d(0.0, 0.0, r))) return false;
+  Eigen::Vector3d front = cell;
+  front[axis] += std::copysign(r, surface[axis]);
+  for (int k = 0; k < kEdgeRiserCells; ++k) {
+    if (occupied(front - Eigen::Vector3d(0.0, 0.0, k * r))) return false;
+  }
+  return true;
+}
+
 Eigen::Vector3d OctreeTerrain::surfaceNormal(const Eigen::Vector3d& centre, double size,
                                              unsigned depth) {
   return cachedNormal(centre, size, depth);
@@ -434,9 +454,11 @@ int OctreeTerrain::collide(dGeomID other, int max_contacts, dContactGeom* contac
       // A normal along a world axis is a voxel face's, unless it is also a face of the robot box
       // (flat ground); any other normal comes from the robot's shape (a cylinder, a box face on a
       // voxel edge) and is the true one there.
-      const bool robot_face =
-          normal_mode_ == NormalMode::kKeepRobotFaces &&
-          (!alignedWithAny(face, world_axes) || (box_other && alignedWithAny(face, axes)));
+      const bool shaped =
+          !alignedWithAny(face, world_axes) || (box_other && alignedWithAny(face, axes));
+      const bool robot_face = (normal_mode_ == NormalMode::kKeepRobotFaces && shaped) ||
+                              (normal_mode_ == NormalMode::kSurfaceExceptEdges &&
+                               surface.squaredNorm() > 0.0 && atRiserEdge(g.pos, surface));
       if (surface.squaredNorm() > 0.0) {
         const double agree = surface.dot(face);
         if (agree <= 0.05) {

@@ -74,6 +74,7 @@ void OdeWorld::addContact(const dContactGeom& geom, dBodyID b1, dBodyID b2,
     c.normal = Eigen::Vector3d(geom.normal[0], geom.normal[1], geom.normal[2]);
     c.body = b1;
     c.other = b2;
+    c.geom = geom.g1 && dGeomGetBody(geom.g1) == b1 ? geom.g1 : geom.g2;
     pending_record_.push_back(c);
   }
 }

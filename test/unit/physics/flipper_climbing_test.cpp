@@ -186,10 +186,8 @@ TEST(FlipperClimbing, SurfaceScannedWorldsAsClean) {
 }
 
 // The chain model (6 substeps of 20 sweeps, chain ERP 0.95, loops projected past 2.5 mm) takes
-// the step, the ramp, the descent, the 0.3 m gap and the negatives. Known failure: up the
-// staircase it stalls at the first risers (x 1.70 m; docs/findings.md, 2026-12-21 03:55 and
-// 01:05). Run with --gtest_also_run_disabled_tests.
-TEST(FlipperClimbing, DISABLED_ChainStairsUp) {
+// the staircase both ways, the step, the ramp, the 0.3 m gap and the negatives.
+TEST(FlipperClimbing, ChainStairsUp) {
   stairsUp(ModelType::kChain);
 }
 TEST(FlipperClimbing, ChainStairsDown) {
@@ -215,6 +213,9 @@ TEST(FlipperClimbing, ChainNotAFortyFiveDegreeRamp) {
 }
 TEST(FlipperClimbing, ChainScannedStepAsClean) {
   stepOfQuarterMetre(ModelType::kChain, kScanned);  // the ramp too (34 s more: not in the suite)
+}
+TEST(FlipperClimbing, ChainScannedStairsUpAsClean) {
+  stairsUp(ModelType::kChain, kScanned);
 }
 
 }  // namespace

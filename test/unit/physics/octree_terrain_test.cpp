@@ -225,5 +225,61 @@ TEST(OctreeTerrain, MergedCoplanarLeavesGiveTheFootprintCorners) {
   dGeomDestroy(box);
 }
 
+// The normals a grouser-sized box sunk 5 mm into the terrain's top at (x, 0) gets.
+std::vector<Eigen::Vector3d> grouserNormals(OctreeTerrain& terrain, double x,
+                                            OctreeTerrain::NormalMode mode) {
+  double top = -1.0;
+  for (double z = 2.0; z > -0.5; z -= 0.005) {
+    if (terrain.occupied({x, 0.0, z})) {
+      top = z;
+      break;
+    }
+  }
+  dGeomID grouser = dCreateBox(nullptr, 0.008, 0.097, 0.02);
+  dGeomSetPosition(grouser, x, 0.0, top + 0.01 - 0.005);
+  terrain.setNormalMode(mode);
+  std::vector<dContactGeom> contacts(8);
+  const int n = dCollide(grouser, terrain.geom(), static_cast<int>(contacts.size()),
+                         contacts.data(), sizeof(dContactGeom));
+  dGeomDestroy(grouser);
+  std::vector<Eigen::Vector3d> out;
+  for (int c = 0; c < n; ++c)
+    out.emplace_back(contacts[c].normal[0], contacts[c].normal[1], contacts[c].normal[2]);
+  return out;
+}
+
+// A grouser on a stair's nosing (a riser of 0.17 m, three cells and more) touches the tread's
+// top face there: kSurfaceExceptEdges keeps that face's normal where kSurface takes the
+// nosing's 45 degree gradient (mu 0.8 < tan 45: the chain stalled at the first nosing). On the
+// voxel staircase of a 30 or 45 degree ramp both give the ramp's normal.
+TEST(OctreeTerrain, GrousersTakeTheTreadsFaceAtARealNosingOnly) {
+  ensureOdeThread();
+  {
+    OctreeTerrain terrain(test::world("stairs:n=5,rise=0.17,run=0.28"), nullptr);
+    const double nosing = 2.325;  // the middle of the second step's nosing cell (x 2.30-2.35)
+    const auto smooth = grouserNormals(terrain, nosing, OctreeTerrain::NormalMode::kSurface);
+    const auto edge =
+        grouserNormals(terrain, nosing, OctreeTerrain::NormalMode::kSurfaceExceptEdges);
+    ASSERT_FALSE(smooth.empty());
+    ASSERT_EQ(edge.size(), smooth.size());
+    for (size_t c = 0; c < edge.size(); ++c) {
+      EXPECT_LT(std::abs(smooth[c].z()), 0.8) << "contact " << c;  // the 45 degree gradient
+      EXPECT_GT(std::abs(edge[c].z()), 0.999) << "contact " << c;  // the tread's top face
+    }
+  }
+  for (const char* ramp : {"ramp:angle=30,length=2", "ramp:angle=45,length=2"}) {
+    OctreeTerrain terrain(test::world(ramp), nullptr);
+    int compared = 0;
+    for (double x = 2.1; x < 3.3; x += 0.013) {
+      const auto smooth = grouserNormals(terrain, x, OctreeTerrain::NormalMode::kSurface);
+      const auto edge = grouserNormals(terrain, x, OctreeTerrain::NormalMode::kSurfaceExceptEdges);
+      ASSERT_EQ(edge.size(), smooth.size()) << ramp << " at x " << x;
+      for (size_t c = 0; c < edge.size(); ++c, ++compared)
+        EXPECT_NEAR((edge[c] - smooth[c]).norm(), 0.0, 1e-12) << ramp << " at x " << x;
+    }
+    EXPECT_GT(compared, 50) << ramp;
+  }
+}
+
 }  // namespace
 }  // namespace tracked_planner::physics
