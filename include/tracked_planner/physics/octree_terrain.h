@@ -30,7 +30,8 @@ class OctreeTerrain {
     kKeepRobotFaces,  ///< Robot box faces keep their normal, voxel faces get the surface normal.
     kSurface,         ///< Always the surface normal: small features (grousers) see a smooth map.
     /// The surface normal, except on the nosing of a riser at least kEdgeRiserCells tall, where
-    /// robot box faces keep theirs: grousers hook a step's edge, not a ramp's voxel staircase.
+    /// the collider's own normal stays (the tread's or riser's face, or the robot box's): a
+    /// grouser on a step's nosing meets its faces, on a ramp's voxel staircase the ramp.
     kSurfaceExceptEdges,
   };
   /// @brief Riser height (cells, the nosing's own included) that makes a voxel edge a real
