@@ -451,14 +451,6 @@ int OctreeTerrain::collide(dGeomID other, int max_contacts, dContactGeom* contac
       const Eigen::Vector3d& surface = *normal;
       // ODE's normal points into the first geom (the leaf); its outward face normal is -normal.
       const Eigen::Vector3d face(-g.normal[0], -g.normal[1], -g.normal[2]);
-      // A normal along a world axis is a voxel face's, unless it is also a face of the robot box
-      // (flat ground); any other normal comes from the robot's shape (a cylinder, a box face on a
-      // voxel edge) and is the true one there.
-      const bool shaped =
-          !alignedWithAny(face, world_axes) || (box_other && alignedWithAny(face, axes));
-      const bool robot_face = (normal_mode_ == NormalMode::kKeepRobotFaces && shaped) ||
-                              (normal_mode_ == NormalMode::kSurfaceExceptEdges &&
-                               surface.squaredNorm() > 0.0 && atRiserEdge(g.pos, surface));
       if (surface.squaredNorm() > 0.0) {
         const double agree = surface.dot(face);
         if (agree <= 0.05) {
@@ -479,7 +471,14 @@ int OctreeTerrain::collide(dGeomID other, int max_contacts, dContactGeom* contac
           buffer_.push_back(g);
           continue;
         }
-        if (!robot_face) {
+        // A normal along a world axis is a voxel face's, unless it is also a face of the robot
+        // box (flat ground); any other normal comes from the robot's shape (a cylinder, a box
+        // face on a voxel edge) and is the true one there. On a real nosing any face is.
+        const bool keep =
+            normal_mode_ == NormalMode::kKeepRobotFaces
+                ? !alignedWithAny(face, world_axes) || (box_other && alignedWithAny(face, axes))
+                : normal_mode_ == NormalMode::kSurfaceExceptEdges && atRiserEdge(g.pos, surface);
+        if (!keep) {
           // A voxel face or edge: use the surface it samples (a ramp, not a staircase).
           g.normal[0] = -surface.x();
           g.normal[1] = -surface.y();
