@@ -56,12 +56,6 @@ class ChainTrackModel : public VehicleModel {
   double loopHingeGapSum(int loop) const;
   /// @brief Largest hinge anchor separation of one loop (m; loops numbered as above).
   double loopHingeError(int loop) const;
-  /// @brief Link bodies of one loop in chain order (loops numbered as above).
-  const std::vector<dBodyID>& loopLinks(int loop) const {
-    return pairs_[loop / 2].loop[loop % 2].links;
-  }
-  /// @brief The body carrying one loop's wheels (the chassis or a flipper).
-  dBodyID loopCarrier(int loop) const { return pairs_[loop / 2].loop[loop % 2].carrier; }
   /// @brief Number of chain loops (2 main tracks plus one per flipper).
   int loopCount() const { return 2 * static_cast<int>(pairs_.size()); }
   /// @brief With world.chain_projection: the largest hinge gap and planar offset (m) the ODE

@@ -46,6 +46,9 @@ TEST_P(ContactForces, RecordingLeavesTheMotionBitwiseUnchanged) {
     sim.run(0.5);
     end[record] = sim.snapshot();
     EXPECT_EQ(record == 1, !sim.contactForces().empty());
+    // Each contact names its body's geom, terrain and wheel-link contacts alike.
+    for (const ContactForce& c : sim.contactForces())
+      ASSERT_EQ(dGeomGetBody(c.geom), c.body);
   }
   ASSERT_EQ(end[0].size(), end[1].size());
   EXPECT_EQ(0, std::memcmp(end[0].data(), end[1].data(), end[0].size() * sizeof(double)));
