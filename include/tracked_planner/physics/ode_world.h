@@ -3,10 +3,12 @@
 #include <ode/ode.h>
 #include <Eigen/Core>
 #include <deque>
+#include <memory>
 #include <vector>
 
 #include "tracked_planner/physics/contact_force.h"
 #include "tracked_planner/physics/world_settings.h"
+#include "tracked_planner/physics/world_stepper.h"
 
 namespace tracked_planner::physics {
 
@@ -39,7 +41,12 @@ class OdeWorld {
   void addContact(const dContactGeom& geom, dBodyID b1, dBodyID b2, const ContactMaterial& material,
                   const Eigen::Vector3d* fdir1 = nullptr, double motion1 = 0.0);
 
-  /// @brief Advances one fixed step (QuickStep) and empties the step group.
+  /// @brief Adds a contact row as given (a constraint expressed as a contact: no material).
+  void addContactJoint(const dContact& contact, dBodyID b1, dBodyID b2);
+  /// @brief Steps with `stepper` instead of QuickStep from now on (contacts are then kept
+  /// for it instead of becoming ODE joints).
+  void setStepper(std::unique_ptr<WorldStepper> stepper) { stepper_ = std::move(stepper); }
+  /// @brief Advances one fixed step (QuickStep or the stepper) and empties the step group.
   ///
   /// `seed` seeds QuickStep's row shuffling for this step when settings().deterministic (on the
   /// calling thread's generator, see ode_random.h; under a process-wide lock if that generator
@@ -62,6 +69,8 @@ class OdeWorld {
   void clearContactForces() { recorded_.clear(); }
 
  private:
+  void addJoint(const dContact& contact, dBodyID b1, dBodyID b2, dJointFeedback* feedback);
+
   WorldSettings settings_;
   dWorldID world_ = nullptr;
   dThreadingImplementationID threading_ = nullptr;  ///< this world's own (see the constructor)
@@ -72,7 +81,11 @@ class OdeWorld {
   bool record_ = false;
   std::deque<dJointFeedback> feedback_;  // ODE points into it until the step: never reallocates
   std::vector<ContactForce> pending_record_;
+  std::vector<size_t> pending_index_;  ///< per pending record: its index in step_contacts_
   std::vector<ContactForce> recorded_;
+  std::unique_ptr<WorldStepper> stepper_;
+  std::vector<StepContact> step_contacts_;  ///< the stepper's contacts of this step
+  std::vector<Eigen::Vector3d> step_forces_;
 };
 
 }  // namespace tracked_planner::physics

@@ -5,6 +5,8 @@
 
 namespace tracked_planner::physics {
 
+class OdeWorld;
+
 /// @brief Holds body 1 (a track element) on a plane carried by body 2 (the track frame).
 ///
 /// Removes one translational and two rotational DOF in the same LCP step as every other joint,
@@ -34,7 +36,7 @@ class PlanarJoint {
               const Eigen::Vector3d& anchor_frame, const Eigen::Vector3d& axis_element);
 
   /// @brief Adds this step's translational contact pair to `group` and sets the AMotor targets.
-  void addRows(dJointGroupID group, double fps, double erp);
+  void addRows(OdeWorld& world, double fps, double erp);
 
   /// @brief Plane offset c = n.(p1 - a) of the element origin (m, signed).
   double offset() const;

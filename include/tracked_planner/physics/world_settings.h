@@ -1,5 +1,7 @@
 #pragma once
 
+#include <string>
+
 namespace tracked_planner::physics {
 
 /// @brief Friction and softness of one material pair (ODE surface parameters).
@@ -28,6 +30,9 @@ struct WorldSettings {
   /// as body forces, the solve adds the correction). QuickStep starts every row at zero, and
   /// 40 sweeps do not carry the tension round a light 40-link loop: it then runs slack.
   bool chain_warm_start = false;
+  /// The chain model's solver: "quickstep" (ODE's) or "loop_blocks" (WorldStepper: every
+  /// sweep solves each loop's hinges directly, so fewer substeps keep them closed).
+  std::string chain_solver = "quickstep";
   double erp = 0.2;  ///< Global error reduction (joints, planar joint correction).
   /// Error reduction of the chain model's world instead of `erp` (0: `erp`). The light links'
   /// hinges open by what one step's unconverged solve leaves, and ERP is the part of it the

@@ -86,6 +86,15 @@ ChainTrackModel::ChainTrackModel(OdeWorld& world, OctreeTerrain& terrain,
       if (loop.tensioner) dJointSetFeedback(loop.tensioner, &loop.tensioner_feedback);
     }
   }
+  if (world_.settings().chain_solver == "loop_blocks") {
+    std::vector<WorldStepper::LoopSpec> loops;
+    for (const LoopPair& pair : pairs_) {
+      for (const Loop& loop : pair.loop)
+        loops.push_back({loop.carrier, loop.hinges});
+    }
+    world_.setStepper(std::make_unique<WorldStepper>(world_.world(), bodies(), std::move(loops),
+                                                     world_.settings().iterations));
+  }
   if (world_.settings().chain_warm_start) {
     // Link hinges and the wheel axles (not the tensioner: its spring row is soft, and a warm
     // start would stiffen it).
@@ -165,8 +174,7 @@ void ChainTrackModel::addInnerStops() {
         contact.geom.normal[i] = n[i];
       }
       contact.geom.depth = -travel;
-      dJointID joint = dJointCreateContact(world_.world(), world_.stepGroup(), &contact);
-      dJointAttach(joint, loop.idler, loop.carrier);
+      world_.addContactJoint(contact, loop.idler, loop.carrier);
     }
   }
 }
@@ -530,7 +538,7 @@ void ChainTrackModel::prepareStep() {
   // sweeps rows in creation order, and one track entirely first biases the solution towards it
   // (the robot then drifts to one side).
   for (const auto& joint : planar_)
-    joint->addRows(world_.stepGroup(), fps, ws.erp);
+    joint->addRows(world_, fps, ws.erp);
 
   const int chassis_hits = terrainContacts(chassis_geom_);
   chassis_contact_ = chassis_hits > 0;

@@ -63,12 +63,11 @@ void OdeWorld::addContact(const dContactGeom& geom, dBodyID b1, dBodyID b2,
       contact.surface.motion1 = motion1;
     }
   }
-  dJointID joint = dJointCreateContact(world_, step_group_, &contact);
-  dJointAttach(joint, b1, b2);
   ++pending_contacts_;
+  dJointFeedback* feedback = nullptr;
   if (record_) {
     feedback_.emplace_back();
-    dJointSetFeedback(joint, &feedback_.back());
+    feedback = &feedback_.back();
     ContactForce c;
     c.position = Eigen::Vector3d(geom.pos[0], geom.pos[1], geom.pos[2]);
     c.normal = Eigen::Vector3d(geom.normal[0], geom.normal[1], geom.normal[2]);
@@ -76,7 +75,23 @@ void OdeWorld::addContact(const dContactGeom& geom, dBodyID b1, dBodyID b2,
     c.other = b2;
     c.geom = geom.g1 && dGeomGetBody(geom.g1) == b1 ? geom.g1 : geom.g2;
     pending_record_.push_back(c);
+    pending_index_.push_back(step_contacts_.size());
   }
+  addJoint(contact, b1, b2, feedback);
+}
+
+void OdeWorld::addContactJoint(const dContact& contact, dBodyID b1, dBodyID b2) {
+  addJoint(contact, b1, b2, nullptr);
+}
+
+void OdeWorld::addJoint(const dContact& contact, dBodyID b1, dBodyID b2, dJointFeedback* feedback) {
+  if (stepper_) {
+    step_contacts_.push_back({contact, b1, b2});
+    return;
+  }
+  dJointID joint = dJointCreateContact(world_, step_group_, &contact);
+  dJointAttach(joint, b1, b2);
+  if (feedback) dJointSetFeedback(joint, feedback);
 }
 
 void OdeWorld::step(unsigned long seed) {
@@ -85,14 +100,21 @@ void OdeWorld::step(unsigned long seed) {
     if (!odeRandomIsThreadLocal()) lock = std::unique_lock<std::mutex>(odeStepMutex());
     dRandSetSeed(seed);
   }
-  dWorldQuickStep(world_, settings_.step);
+  if (stepper_) {
+    stepper_->step(settings_.step, step_contacts_, record_ ? &step_forces_ : nullptr);
+  } else {
+    dWorldQuickStep(world_, settings_.step);
+  }
   for (size_t i = 0; i < pending_record_.size(); ++i) {
     const dJointFeedback& f = feedback_[i];
-    pending_record_[i].force = Eigen::Vector3d(f.f1[0], f.f1[1], f.f1[2]);
+    pending_record_[i].force =
+        stepper_ ? step_forces_[pending_index_[i]] : Eigen::Vector3d(f.f1[0], f.f1[1], f.f1[2]);
     recorded_.push_back(pending_record_[i]);
   }
   pending_record_.clear();
+  pending_index_.clear();
   feedback_.clear();
+  step_contacts_.clear();
   dJointGroupEmpty(step_group_);
   last_contacts_ = pending_contacts_;
   pending_contacts_ = 0;

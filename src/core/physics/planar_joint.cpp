@@ -6,6 +6,7 @@
 #include <Eigen/Geometry>
 
 #include "tracked_planner/physics/ode_body.h"
+#include "tracked_planner/physics/ode_world.h"
 
 namespace tracked_planner::physics {
 
@@ -59,7 +60,7 @@ double PlanarJoint::angularError() const {
   return std::atan2(a1.cross(n).norm(), a1.dot(n));
 }
 
-void PlanarJoint::addRows(dJointGroupID group, double fps, double erp) {
+void PlanarJoint::addRows(OdeWorld& world, double fps, double erp) {
   Eigen::Vector3d n, a, p1, p2;
   geometry(&n, &a, &p1, &p2);
   const double k = fps * erp;
@@ -78,8 +79,7 @@ void PlanarJoint::addRows(dJointGroupID group, double fps, double erp) {
     contact.geom.normal[1] = sign * n.y();
     contact.geom.normal[2] = sign * n.z();
     contact.geom.depth = 0.0;
-    dJointID joint = dJointCreateContact(world_, group, &contact);
-    dJointAttach(joint, element_, frame_);
+    world.addContactJoint(contact, element_, frame_);
   }
   const Eigen::Vector3d a1 = bodyRotation(element_) * axis_element_;
   const Eigen::Vector3d e = a1.cross(n);

@@ -57,6 +57,7 @@ const YamlFields<WorldSettings>& worldFields() {
     f.add("chain_substeps", &W::chain_substeps);
     f.add("chain_erp", &W::chain_erp);
     f.add("chain_warm_start", &W::chain_warm_start);
+    f.add("chain_solver", &W::chain_solver);
     f.add("chain_projection", &W::chain_projection);
     f.add("chain_projection_every_substep", &W::chain_projection_every_substep);
     f.add("chain_projection_threshold", &W::chain_projection_threshold);

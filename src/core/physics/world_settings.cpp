@@ -32,6 +32,10 @@ void validate(const WorldSettings& s) {
   check(std::isfinite(s.erp) && s.erp > 0.0 && s.erp <= 1.0, "erp must be in (0, 1]");
   check(std::isfinite(s.chain_erp) && s.chain_erp >= 0.0 && s.chain_erp <= 1.0,
         "chain_erp must be in [0, 1] (0: erp)");
+  check(s.chain_solver == "quickstep" || s.chain_solver == "loop_blocks",
+        "chain_solver must be quickstep or loop_blocks, not '" + s.chain_solver + "'");
+  check(s.chain_solver == "quickstep" || !s.chain_warm_start,
+        "chain_warm_start works with the quickstep chain solver only");
   check(s.chain_projection >= 0 && s.chain_projection <= 3,
         "chain_projection must be 0, 1, 2 or 3");
   check(std::isfinite(s.chain_projection_threshold) && s.chain_projection_threshold >= 0.0,

@@ -7,6 +7,7 @@
 #include "physics_test_utils.h"
 #include "tracked_planner/physics/chain_track_model.h"
 #include "tracked_planner/physics/ode_runtime.h"
+#include "tracked_planner/physics/ode_world.h"
 #include "tracked_planner/physics/planar_joint.h"
 
 namespace tracked_planner::physics {
@@ -126,13 +127,16 @@ TEST(PlanarJoint, OdeSolvesTheRowsInTheStep) {
   std::mt19937 rng(seed);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   for (int trial = 0; trial < 20; ++trial) {
-    dWorldID world = dWorldCreate();
-    dWorldSetGravity(world, 0, 0, 0);
     const double erp = 0.2, h = 0.01;
-    dWorldSetERP(world, erp);
-    dWorldSetCFM(world, 1e-10);
-    dWorldSetQuickStepNumIterations(world, 200);
-    dJointGroupID group = dJointGroupCreate(0);
+    WorldSettings settings;
+    settings.step = h;
+    settings.gravity = 0.0;
+    settings.erp = erp;
+    settings.cfm = 1e-10;
+    settings.iterations = 200;
+    settings.max_correcting_vel = 1e9;  // the rows uncapped, as in a bare ODE world
+    OdeWorld ode(settings);
+    dWorldID world = ode.world();
     dBodyID body[2];
     for (auto& b : body) {
       b = dBodyCreate(world);
@@ -160,7 +164,7 @@ TEST(PlanarJoint, OdeSolvesTheRowsInTheStep) {
     const double c = n.dot(p1 - a);
     const Eigen::Vector3d a1 = bodyRotation(body[0]) * axis1;
     dVector3 ua, wa;
-    joint.addRows(group, 1.0 / h, erp);
+    joint.addRows(ode, 1.0 / h, erp);
     dJointGetAMotorAxis(joint.motor(), 0, ua);
     dJointGetAMotorAxis(joint.motor(), 1, wa);
     const PlanarJoint::Row t = PlanarJoint::translationalRow(p1, p2, n, c, erp / h);
@@ -168,7 +172,7 @@ TEST(PlanarJoint, OdeSolvesTheRowsInTheStep) {
         PlanarJoint::rotationalRow(Eigen::Vector3d(ua[0], ua[1], ua[2]), a1, n, erp / h);
     const PlanarJoint::Row r1row =
         PlanarJoint::rotationalRow(Eigen::Vector3d(wa[0], wa[1], wa[2]), a1, n, erp / h);
-    dWorldQuickStep(world, h);
+    ode.step(0);
     Eigen::Matrix<double, 12, 1> v;
     const dReal* l1 = dBodyGetLinearVel(body[0]);
     const dReal* w1 = dBodyGetAngularVel(body[0]);
@@ -178,8 +182,6 @@ TEST(PlanarJoint, OdeSolvesTheRowsInTheStep) {
     EXPECT_NEAR(t.J.dot(v), t.rhs, 1e-6) << "seed " << seed << " trial " << trial;
     EXPECT_NEAR(r0.J.dot(v), r0.rhs, 1e-6) << "seed " << seed << " trial " << trial;
     EXPECT_NEAR(r1row.J.dot(v), r1row.rhs, 1e-6) << "seed " << seed << " trial " << trial;
-    dJointGroupDestroy(group);
-    dWorldDestroy(world);
   }
 }
 

@@ -1,0 +1,86 @@
+#pragma once
+
+#include <ode/ode.h>
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <unordered_map>
+#include <vector>
+
+#include "tracked_planner/physics/row_solver.h"
+
+namespace tracked_planner::physics {
+
+/// @brief One contact of a step: ODE's contact description and the two bodies (b2 may be 0).
+struct StepContact {
+  dContact contact{};
+  dBodyID b1 = nullptr, b2 = nullptr;
+};
+
+/// @brief Steps an ODE world's bodies with RowSolver instead of QuickStep: the chain loops'
+/// hinges solved directly in every sweep, everything else by projected Gauss-Seidel.
+///
+/// The rows are those ODE would build (same ERP, CFM, motors, limits, contact softness, surface
+/// layer, correcting-velocity cap and friction approximation), read from the joints through
+/// ODE's public API, so the model is described once, by its ODE joints. A loop hinge keeps only
+/// its two rows in the loop's plane: the planar joints already hold the links on that plane,
+/// and the hinge's three other rows would repeat theirs. Handles fixed, hinge, hinge2 and
+/// user-mode angular motor joints; joint feedback is filled as ODE fills it.
+class WorldStepper {
+ public:
+  /// @brief One closed loop: its hinges in order (hinge i joins link i to link i + 1) and the
+  /// body whose x-z plane the loop lies in.
+  struct LoopSpec {
+    dBodyID carrier = nullptr;
+    std::vector<dJointID> hinges;
+  };
+
+  /// @brief Reads the joints attached to `bodies` (the world's bodies, in a fixed order) and
+  /// records what ODE keeps private (fixed joints' relative poses, hinges' second axes) from
+  /// the current pose. Throws Error (kInvalidInput) for a joint type it does not handle.
+  WorldStepper(dWorldID world, const std::vector<dBodyID>& bodies, std::vector<LoopSpec> loops,
+               int sweeps);
+
+  /// @brief Advances every body by h under its joints and `contacts`; fills joint feedback and
+  /// `contact_forces` (force on b1 per contact, N), and clears the force accumulators.
+  void step(double h, const std::vector<StepContact>& contacts,
+            std::vector<Eigen::Vector3d>* contact_forces);
+
+ private:
+  struct Joint {
+    dJointID id = nullptr;
+    int type = 0;
+    int b1 = -1, b2 = -1;
+    Eigen::Vector3d rel_pos = Eigen::Vector3d::Zero();  ///< fixed: body 1's origin in body 2
+    Eigen::Quaterniond rel_rot = Eigen::Quaterniond::Identity();  ///< fixed: R2^T R1
+    Eigen::Vector3d axis2 = Eigen::Vector3d::Zero();  ///< hinge: its axis in body 2's frame
+    double s0 = 1.0, c0 = 0.0;                        ///< hinge2: the axes' built angle
+    int loop = -1;                                    ///< loop hinges: their loop
+  };
+
+  int indexOf(dBodyID body) const;
+  Eigen::Vector3d position(int b) const;
+  RowSolver::Row& addRow(int owner, int b1, int b2);
+  void addPointRows(int owner, const Joint& j, const Eigen::Vector3d& p1, const Eigen::Vector3d& p2,
+                    const Eigen::Vector3d axes[3], const double k[3]);
+  void addLimitMotor(int owner, const Joint& j, const Eigen::Vector3d& axis, double angle,
+                     int param_base);
+  void addJointRows(int owner);
+  /// Rows of loop l; `owner`: the joints_ index of its first hinge, advanced past its last.
+  void addLoopRows(int l, int* owner);
+  void addContactRows(const StepContact& c, int index);
+
+  dWorldID world_;
+  std::vector<dBodyID> bodies_;
+  std::unordered_map<dBodyID, int> index_;
+  std::vector<LoopSpec> loops_;
+  std::vector<Joint> joints_;
+  std::vector<int> loop_joint_;  ///< per loop hinge (loop-major): its index in joints_
+  int sweeps_;
+  double h_ = 0.0, fps_ = 0.0, erp_ = 0.0, cfm_ = 0.0;
+  RowSolver solver_;
+  std::vector<int> owner_;  ///< per row: joint index, or -(contact index + 1)
+  std::vector<Eigen::Matrix3d> rotation_;
+};
+
+}  // namespace tracked_planner::physics
