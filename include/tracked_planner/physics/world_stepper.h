@@ -4,6 +4,7 @@
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <cstdint>
 #include <unordered_map>
 #include <vector>
 
@@ -46,6 +47,9 @@ class WorldStepper {
   void step(double h, const std::vector<StepContact>& contacts,
             std::vector<Eigen::Vector3d>* contact_forces);
 
+  /// @brief Forgets the last step's impulses: the next step starts its rows at zero.
+  void clearWarmStart() { warm_.clear(); }
+
  private:
   struct Joint {
     dJointID id = nullptr;
@@ -79,7 +83,21 @@ class WorldStepper {
   int sweeps_;
   double h_ = 0.0, fps_ = 0.0, erp_ = 0.0, cfm_ = 0.0;
   RowSolver solver_;
-  std::vector<int> owner_;  ///< per row: joint index, or -(contact index + 1)
+  std::vector<int> owner_;       ///< per row: joint index, or -(contact index + 1)
+  std::vector<uint64_t> key_;    ///< per row: what it is, the same from step to step
+  std::vector<int> joint_rows_;  ///< rows added so far per joint
+  std::unordered_map<uint64_t, int> pair_count_;  ///< contacts so far per body pair
+  uint64_t contact_key_ = 0;
+  int contact_row_ = 0;
+  struct Where {
+    Eigen::Vector3d pos = Eigen::Vector3d::Zero(), normal = Eigen::Vector3d::Zero();
+  };
+  struct Warm {
+    double lambda = 0.0;
+    Where where;
+  };
+  std::vector<Where> where_;  ///< per row: its contact's point and normal (contact rows)
+  std::unordered_map<uint64_t, Warm> warm_;  ///< last step's impulse per row key
   std::vector<Eigen::Matrix3d> rotation_;
 };
 

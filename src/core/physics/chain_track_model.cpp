@@ -329,6 +329,7 @@ void ChainTrackModel::saveSolverState(double* out) const {
 }
 
 void ChainTrackModel::restoreSolverState(const double* in) {
+  world_.clearStepperWarmStart();
   for (WarmJoint& w : warm_) {
     std::copy(in, in + 3, w.force);
     std::copy(in + 3, in + 6, w.torque);
@@ -337,6 +338,7 @@ void ChainTrackModel::restoreSolverState(const double* in) {
 }
 
 void ChainTrackModel::clearSolverState() {
+  world_.clearStepperWarmStart();
   for (WarmJoint& w : warm_) {
     std::fill(w.force, w.force + 3, 0.0);
     std::fill(w.torque, w.torque + 3, 0.0);

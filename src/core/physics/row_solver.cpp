@@ -116,8 +116,10 @@ void RowSolver::solve(int sweeps) {
   }
   const int n = static_cast<int>(rows.size());
   for (int s = 0; s < sweeps; ++s) {
-    for (size_t l = 0; l < loops.size(); ++l)
-      sweepLoop(static_cast<int>(l));
+    // Loops and rows alternately forward and backward: neither track is always solved first.
+    const int nl = static_cast<int>(loops.size());
+    for (int l = 0; l < nl; ++l)
+      sweepLoop(s % 2 == 0 ? l : nl - 1 - l);
     if (s % 2 == 0) {
       for (int i = 0; i < n; ++i) {
         if (!in_loop_[i]) sweepRow(i);

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <string>
 
 #include <Eigen/LU>
@@ -15,6 +16,11 @@ namespace {
 Eigen::Vector3d vec(const dReal* v) {
   return Eigen::Vector3d(v[0], v[1], v[2]);
 }
+
+// A contact of this step continues one of the last when its point moved less than this (m)
+// and its normal turned less than about 18 degrees.
+constexpr double kWarmDistance = 0.01;
+constexpr double kWarmNormalDot = 0.95;
 
 // Two unit vectors completing n to an orthonormal basis, as ODE's contacts and hinges choose
 // them.
@@ -112,6 +118,17 @@ Eigen::Vector3d WorldStepper::position(int b) const {
 RowSolver::Row& WorldStepper::addRow(int owner, int b1, int b2) {
   solver_.rows.emplace_back();
   owner_.push_back(owner);
+  // Joint rows are known by their joint and place in it; contact rows by their bodies, the
+  // contact's place among that pair's contacts and the row's place in the contact.
+  uint64_t key;
+  if (owner >= 0) {
+    key = (uint64_t{1} << 63) | (static_cast<uint64_t>(owner) << 8) |
+          static_cast<uint64_t>(joint_rows_[owner]++);
+  } else {
+    key = contact_key_ | static_cast<uint64_t>(contact_row_++);
+  }
+  key_.push_back(key);
+  where_.emplace_back();
   RowSolver::Row& r = solver_.rows.back();
   r.b1 = b1;
   r.b2 = b2;
@@ -294,6 +311,10 @@ void WorldStepper::addContactRows(const StepContact& sc, int index) {
   const int mode = c.surface.mode;
   const int b1 = indexOf(sc.b1), b2 = indexOf(sc.b2);
   const int owner = -(index + 1);
+  const uint64_t pair =
+      (static_cast<uint64_t>(b1 + 1) << 40) | (static_cast<uint64_t>(b2 + 1) << 20);
+  contact_key_ = pair | (static_cast<uint64_t>(pair_count_[pair]++) << 2);
+  contact_row_ = 0;
   const Eigen::Vector3d n = vec(c.geom.normal), p = vec(c.geom.pos);
   const Eigen::Vector3d r1 = p - position(b1), r2 = p - position(b2);
   const double erp = (mode & dContactSoftERP) ? c.surface.soft_erp : erp_;
@@ -310,6 +331,7 @@ void WorldStepper::addContactRows(const StepContact& sc, int index) {
   r.rhs = std::min(fps_ * erp * depth + motion_n, dWorldGetContactMaxCorrectingVel(world_));
   if (mode & dContactSoftCFM) r.cfm = c.surface.soft_cfm * fps_;
   r.lo = 0.0;
+  where_.back() = {p, n};
   if (c.surface.mu <= 0.0 && !((mode & dContactMu2) && c.surface.mu2 > 0.0)) return;
   Eigen::Vector3d t1, t2;
   if (mode & dContactFDir1) {
@@ -329,6 +351,7 @@ void WorldStepper::addContactRows(const StepContact& sc, int index) {
       f.l2 = -t;
       f.a2 = -r2.cross(t);
     }
+    where_.back() = {p, n};
     if (mode & motion_flag) f.rhs = motion;
     if (mode & slip_flag) f.cfm = slip * fps_;
     if (approx) {
@@ -358,6 +381,10 @@ void WorldStepper::step(double h, const std::vector<StepContact>& contacts,
   solver_.rows.clear();
   solver_.loops.clear();
   owner_.clear();
+  key_.clear();
+  where_.clear();
+  joint_rows_.assign(joints_.size(), 0);
+  pair_count_.clear();
   int owner = loop_joint_.empty() ? 0 : loop_joint_.front();
   for (size_t l = 0; l < loops_.size(); ++l) {
     RowSolver::Loop block;
@@ -410,9 +437,21 @@ void WorldStepper::step(double h, const std::vector<StepContact>& contacts,
     s.v = vec(dBodyGetLinearVel(body)) + h * s.inv_mass * force;
     s.w = w + h * (s.inv_inertia * torque);
   }
-  for (RowSolver::Row& r : solver_.rows)
-    r.lambda = 0.0;
+  // Warm start: each row begins at its impulse of the last step.
+  // A contact row only from the same contact: near where it was, facing the same way.
+  for (size_t i = 0; i < solver_.rows.size(); ++i) {
+    const auto it = warm_.find(key_[i]);
+    const bool same =
+        it != warm_.end() &&
+        (owner_[i] >= 0 ||
+         ((it->second.where.pos - where_[i].pos).squaredNorm() < kWarmDistance * kWarmDistance &&
+          it->second.where.normal.dot(where_[i].normal) > kWarmNormalDot));
+    solver_.rows[i].lambda = same ? it->second.lambda : 0.0;
+  }
   solver_.solve(sweeps_);
+  warm_.clear();
+  for (size_t i = 0; i < solver_.rows.size(); ++i)
+    warm_[key_[i]] = {solver_.rows[i].lambda, where_[i]};
 
   for (size_t b = 0; b < nb; ++b) {
     dBodyID body = bodies_[b];
