@@ -52,6 +52,8 @@ limits:
 world:
   step: 0.01                 # fixed step (s)
   iterations: 20             # QuickStep iterations per substep (chain model)
+  chain_solver: quickstep    # or loop_blocks: every sweep solves each loop's hinges directly, 2x real time
+                             # at 4 substeps, not yet the default (docs/findings.md)
   chain_substeps: 6          # ODE steps per step for the chain: hinge stiffness grows as 1/substep^2
   chain_erp: 0.95            # the chain world's ERP at the full step (0.76 per substep after rescaling)
   chain_projection: 2        # chain loops projected after each step: 0 off, 1 positions, 2 and velocities, 3 velocities only

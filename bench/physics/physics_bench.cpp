@@ -1,5 +1,6 @@
 // Physics benchmark (`make bench-physics`): real-time factor of both track models for both
-// shipped robots (four flippers, flipper-less) on flat, rubble, stairs and scanned floors (a
+// shipped robots (four flippers, flipper-less; the flippered chain also with the loop-block
+// solver at 4 substeps beside QuickStep's 6) on flat, rubble, stairs and scanned floors (a
 // simulated lidar scan of flat ground, conditioned as the planner loads sensor maps, and the
 // shared real scan when present) side by side, the terrain queries per step, the flipper-less
 // chain with 20/40/80 elements per track, the cost per link and substep, snapshot size, the
@@ -107,10 +108,11 @@ Run measure(const std::shared_ptr<const octomap::OcTree>& map, const RobotConfig
 // against it hold it off the riser) until every track slips, then the floor's friction over the
 // floor's load, from the solved contact forces over two seconds. The material's mu along the track
 // bounds it.
-void traction(const char* name, const RobotConfig& robot) {
+void traction(const char* name, const RobotConfig& robot, bool chain_only) {
   const auto map =
       std::shared_ptr<const octomap::OcTree>(terrain::makeBuiltinWorld("step:h=0.5", 0.05).tree);
   for (ModelType model : {ModelType::kSurface, ModelType::kChain}) {
+    if (chain_only && model != ModelType::kChain) continue;
     Simulation sim(map, robot.vehicle, model, robot.world);
     sim.setFlipperTargets(1.2, 0.0);
     sim.placeRobot(1.0, 0.0, 0.0, 0.0);
@@ -244,16 +246,23 @@ int main(int argc, char** argv) {
   struct Robot {
     const char* name;
     RobotConfig config;
+    bool chain_only = false;  // a chain solver variant: its surface rows are the robot's own
   };
+  // The flippered chain stepped by the loop-block solver at 4 substeps, beside QuickStep's 6.
+  RobotConfig loop_blocks = shipped("robot.yaml");
+  loop_blocks.world.chain_solver = "loop_blocks";
+  loop_blocks.world.chain_substeps = 4;
   const std::vector<Robot> robots{{"flippers", shipped("robot.yaml")},
+                                  {"flippers, loop blocks 4 x 20", loop_blocks, true},
                                   {"flipper-less", shipped("robot_flipperless.yaml")}};
   // The flipper-less robot rears up the riser and falls back: only the flippered one's.
-  const auto tractionTable = [](const Robot& robot) {
+  const auto tractionTable = [&robots](const Robot& robot) {
     std::printf(
         "\n### Traction against a riser (tracks slipping: floor friction over floor load)\n\n");
     std::printf("| robot | model | floor load (N) | floor friction (N) | ratio | mu |\n");
     std::printf("|---|---|---:|---:|---:|---:|\n");
-    traction(robot.name, robot.config);
+    traction(robot.name, robot.config, false);
+    traction(robots[1].name, robots[1].config, true);
   };
   if (only_world == "traction") {
     tractionTable(robots[0]);
@@ -272,6 +281,7 @@ int main(int argc, char** argv) {
     for (const Robot& robot : robots) {
       for (ModelType model : {ModelType::kSurface, ModelType::kChain}) {
         if (!only_model.empty() && toString(model) != only_model) continue;
+        if (robot.chain_only && model != ModelType::kChain) continue;
         Run r;
         for (int i = 0; i < repeats; ++i)
           r = measure(w.map(), robot.config, model, w.x0, seconds, w.left, w.right, w.y0);
@@ -297,6 +307,7 @@ int main(int argc, char** argv) {
   for (World& w : worlds) {
     if (w.name != "flat" && w.name.find("scan") == std::string::npos) continue;
     for (const Robot& robot : robots) {
+      if (robot.chain_only) continue;
       const Run cold =
           measure(w.map(), robot.config, ModelType::kSurface, w.x0, seconds, w.left, w.right, w.y0);
       const Run warm = measure(w.map(), robot.config, ModelType::kSurface, w.x0, seconds, w.left,
@@ -311,7 +322,7 @@ int main(int argc, char** argv) {
       "| world | elements/track | real-time factor (CPU) | CPU ms/step |\n|---|---:|---:|---:|\n");
   for (int wi = 0; wi < 2; ++wi) {
     for (int n : {20, 40, 80}) {
-      RobotConfig robot = robots[1].config;
+      RobotConfig robot = robots[2].config;
       robot.vehicle.track.element_count = n;
       const Run r = measure(worlds[wi].map(), robot, ModelType::kChain, worlds[wi].x0, seconds);
       std::printf("| %s | %d | %.1f | %.3f |\n", worlds[wi].name.c_str(), n, r.rtf, r.ms_per_step);
