@@ -55,7 +55,7 @@ class WorldStepper {
     dJointID id = nullptr;
     int type = 0;
     int b1 = -1, b2 = -1;
-    Eigen::Vector3d rel_pos = Eigen::Vector3d::Zero();  ///< fixed: body 1's origin in body 2
+    Eigen::Vector3d rel_pos = Eigen::Vector3d::Zero();            ///< fixed: R1^T (p1 - p2), as ODE
     Eigen::Quaterniond rel_rot = Eigen::Quaterniond::Identity();  ///< fixed: R2^T R1
     Eigen::Vector3d axis2 = Eigen::Vector3d::Zero();  ///< hinge: its axis in body 2's frame
     double s0 = 1.0, c0 = 0.0;                        ///< hinge2: the axes' built angle
@@ -67,8 +67,10 @@ class WorldStepper {
   RowSolver::Row& addRow(int owner, int b1, int b2);
   void addPointRows(int owner, const Joint& j, const Eigen::Vector3d& p1, const Eigen::Vector3d& p2,
                     const Eigen::Vector3d axes[3], const double k[3]);
+  /// A limit-or-motor row as ODE's addLimot builds it, keyed by `slot` within its joint;
+  /// `can_limit`: the joint's stops apply to this axis.
   void addLimitMotor(int owner, const Joint& j, const Eigen::Vector3d& axis, double angle,
-                     int param_base);
+                     int param_base, int slot, bool can_limit);
   void addJointRows(int owner);
   /// Rows of loop l; `owner`: the joints_ index of its first hinge, advanced past its last.
   void addLoopRows(int l, int* owner);

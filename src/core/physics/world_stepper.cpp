@@ -1,7 +1,6 @@
 #include "tracked_planner/physics/world_stepper.h"
 
 #include <algorithm>
-#include <cmath>
 #include <cstdint>
 #include <string>
 
@@ -21,6 +20,8 @@ Eigen::Vector3d vec(const dReal* v) {
 // and its normal turned less than about 18 degrees.
 constexpr double kWarmDistance = 0.01;
 constexpr double kWarmNormalDot = 0.95;
+// A joint's limit-or-motor rows come after its (at most six) constraint rows.
+constexpr int kLimotSlot = 6;
 
 // Two unit vectors completing n to an orthonormal basis, as ODE's contacts and hinges choose
 // them.
@@ -79,6 +80,9 @@ WorldStepper::WorldStepper(dWorldID world, const std::vector<dBodyID>& bodies,
     }
   }
   for (Joint& j : joints_) {
+    // ODE swaps the bodies of a joint attached to the world first: body 1 is never null.
+    if (!dJointGetBody(j.id, 0))
+      throw Error(Status::kInvalidInput, "the loop-block solver needs a joint's first body");
     j.b1 = indexOf(dJointGetBody(j.id, 0));
     j.b2 = indexOf(dJointGetBody(j.id, 1));
     const Eigen::Matrix3d r1 = bodyRotation(dJointGetBody(j.id, 0));
@@ -87,12 +91,14 @@ WorldStepper::WorldStepper(dWorldID world, const std::vector<dBodyID>& bodies,
     const Eigen::Vector3d p2 =
         j.b2 >= 0 ? bodyPosition(dJointGetBody(j.id, 1)) : Eigen::Vector3d::Zero();
     if (j.type == dJointTypeFixed) {
-      j.rel_pos = r2.transpose() * (bodyPosition(dJointGetBody(j.id, 0)) - p2);
+      j.rel_pos = r1.transpose() * (bodyPosition(dJointGetBody(j.id, 0)) - p2);
       j.rel_rot = Eigen::Quaterniond(r2.transpose() * r1).normalized();
     } else if (j.type == dJointTypeHinge) {
       dVector3 a;
       dJointGetHingeAxis(j.id, a);
       j.axis2 = r2.transpose() * vec(a);
+    } else if (j.type == dJointTypeAMotor && dJointGetAMotorMode(j.id) != dAMotorUser) {
+      throw Error(Status::kInvalidInput, "the loop-block solver handles user-mode angular motors");
     } else if (j.type == dJointTypeHinge2) {
       dVector3 a1, a2;
       dJointGetHinge2Axis1(j.id, a1);
@@ -100,6 +106,21 @@ WorldStepper::WorldStepper(dWorldID world, const std::vector<dBodyID>& bodies,
       j.c0 = vec(a1).dot(vec(a2));
       j.s0 = vec(a1).cross(vec(a2)).norm();
     }
+  }
+  // RowSolver's loop blocks: hinge i's second body is hinge i + 1's first, cyclically.
+  size_t first = loop_joint_.empty() ? 0 : static_cast<size_t>(loop_joint_.front());
+  for (const LoopSpec& l : loops_) {
+    const size_t n = l.hinges.size();
+    bool ok = n >= 3;
+    for (size_t i = 0; ok && i < n; ++i) {
+      const Joint& a = joints_[first + i];
+      ok = dJointGetType(a.id) == dJointTypeHinge && a.b2 >= 0 &&
+           a.b2 == joints_[first + (i + 1) % n].b1;
+    }
+    if (!ok)
+      throw Error(Status::kInvalidInput,
+                  "a loop needs at least 3 hinges, each joining its link to the next");
+    first += n;
   }
 }
 
@@ -153,7 +174,7 @@ void WorldStepper::addPointRows(int owner, const Joint& j, const Eigen::Vector3d
 }
 
 void WorldStepper::addLimitMotor(int owner, const Joint& j, const Eigen::Vector3d& axis,
-                                 double angle, int param_base) {
+                                 double angle, int param_base, int slot, bool can_limit) {
   const auto param = [&](int p) {
     const int which = p + param_base;
     switch (j.type) {
@@ -169,7 +190,7 @@ void WorldStepper::addLimitMotor(int owner, const Joint& j, const Eigen::Vector3
   const double fmax = param(dParamFMax), vel = param(dParamVel);
   int limit = 0;
   double err = 0.0;
-  if (j.type != dJointTypeAMotor) {
+  if (can_limit && lo <= hi) {
     if (angle <= lo) {
       limit = 1;
       err = angle - lo;
@@ -181,6 +202,7 @@ void WorldStepper::addLimitMotor(int owner, const Joint& j, const Eigen::Vector3
   bool powered = fmax > 0.0;
   if (!powered && !limit) return;
   if (limit && lo == hi) powered = false;
+  joint_rows_[owner] = slot;  // the row keeps its key whether the joint's other rows are there
   RowSolver::Row& r = addRow(owner, j.b1, j.b2);
   r.a1 = axis;
   if (j.b2 >= 0) r.a2 = -axis;
@@ -225,8 +247,13 @@ void WorldStepper::addJointRows(int owner) {
   };
   switch (j.type) {
     case dJointTypeFixed: {
-      const Eigen::Vector3d p1 = position(j.b1);
-      addPointRows(owner, j, p1, position(j.b2) + r2 * j.rel_pos, world, ks);
+      // As ODE: body 1's point at body 2's origin, with the joint's own ERP and CFM.
+      const double kf = fps_ * dJointGetFixedParam(j.id, dParamERP);
+      const double kfs[3] = {kf, kf, kf};
+      const size_t first = solver_.rows.size();
+      addPointRows(owner, j, position(j.b1) - r1 * j.rel_pos, position(j.b2), world, kfs);
+      for (size_t i = first; i < solver_.rows.size(); ++i)
+        solver_.rows[i].cfm = dJointGetFixedParam(j.id, dParamCFM) * fps_;
       // Body 1 turns towards R2 rel: the rotation vector from R1 to its target.
       const Eigen::AngleAxisd e(
           Eigen::Quaterniond(r2 * j.rel_rot.toRotationMatrix() * r1.transpose()));
@@ -247,7 +274,7 @@ void WorldStepper::addJointRows(int owner) {
       const Eigen::Vector3d b = axis1.cross(axis2);
       angular(p, k * b.dot(p));
       angular(q, k * b.dot(q));
-      addLimitMotor(owner, j, axis1, dJointGetHingeAngle(j.id), 0);
+      addLimitMotor(owner, j, axis1, dJointGetHingeAngle(j.id), 0, kLimotSlot, true);
       break;
     }
     case dJointTypeHinge2: {
@@ -267,15 +294,15 @@ void WorldStepper::addJointRows(int owner) {
       const Eigen::Vector3d n = ax1.cross(ax2);
       const double s = n.norm(), c = ax1.dot(ax2);
       angular(n / s, k * (j.c0 * s - j.s0 * c));
-      addLimitMotor(owner, j, ax1, dJointGetHinge2Angle1(j.id), 0);
-      addLimitMotor(owner, j, ax2, 0.0, dParamGroup);
+      addLimitMotor(owner, j, ax1, dJointGetHinge2Angle1(j.id), 0, kLimotSlot, true);
+      addLimitMotor(owner, j, ax2, 0.0, dParamGroup, kLimotSlot + 1, false);  // ODE never stops it
       break;
     }
     default: {
       for (int i = 0; i < dJointGetAMotorNumAxes(j.id); ++i) {
         dVector3 a;
         dJointGetAMotorAxis(j.id, i, a);
-        addLimitMotor(owner, j, vec(a), 0.0, i * dParamGroup);
+        addLimitMotor(owner, j, vec(a), 0.0, i * dParamGroup, i, false);
       }
       break;
     }
@@ -400,8 +427,8 @@ void WorldStepper::step(double h, const std::vector<StepContact>& contacts,
       // A loop hinge's stops (its backbend limit) are ordinary rows.
       dVector3 ax;
       dJointGetHingeAxis(joints_[j].id, ax);
-      addLimitMotor(static_cast<int>(j), joints_[j], vec(ax), dJointGetHingeAngle(joints_[j].id),
-                    0);
+      addLimitMotor(static_cast<int>(j), joints_[j], vec(ax), dJointGetHingeAngle(joints_[j].id), 0,
+                    kLimotSlot, true);
     }
   }
   for (size_t c = 0; c < contacts.size(); ++c)
@@ -429,7 +456,7 @@ void WorldStepper::step(double h, const std::vector<StepContact>& contacts,
       const Eigen::Matrix3d tilde = inertia - h * cross(l);
       Eigen::Matrix3d inv;
       bool ok = false;
-      tilde.computeInverseWithCheck(inv, ok);
+      tilde.computeInverseWithCheck(inv, ok, 0.0);  // as ODE: only a zero determinant fails
       if (ok) torque += (inertia * inv - Eigen::Matrix3d::Identity()) * (l / h);
     }
     Eigen::Vector3d force = vec(dBodyGetForce(body));

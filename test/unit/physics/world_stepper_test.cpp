@@ -25,11 +25,17 @@ std::vector<dBodyID> buildMechanism(OdeWorld& world, std::mt19937* rng, int mask
   for (int i = 0; i < 5; ++i) {
     dBodyID b = dBodyCreate(w);
     dMass m;
-    dMassSetBoxTotal(&m, 1.0 + 0.3 * i, 0.3, 0.2, 0.1);
+    // Body 4 is a chain link (0.08 kg, spinning): its gyroscopic term is ODE's too.
+    if (i == 4) {
+      dMassSetBoxTotal(&m, 0.08, 0.05, 0.097, 0.035);
+    } else {
+      dMassSetBoxTotal(&m, 1.0 + 0.3 * i, 0.3, 0.2, 0.1);
+    }
     dBodySetMass(b, &m);
     dBodySetPosition(b, 0.4 * i, 0.1 * u(*rng), 0.05 + 0.1 * i);
     dBodySetLinearVel(b, u(*rng), u(*rng), u(*rng));
-    dBodySetAngularVel(b, u(*rng), u(*rng), u(*rng));
+    const double spin = i == 4 ? 30.0 : 1.0;
+    dBodySetAngularVel(b, spin * u(*rng), spin * u(*rng), spin * u(*rng));
     bodies.push_back(b);
   }
   if (mask & 1) {
@@ -95,7 +101,7 @@ TEST(WorldStepper, StepsLikeAConvergedQuickStep) {
   ensureOdeThread();
   // One joint kind at a time, the contacts, and pairs of them (a fixed joint between a hinge and
   // a hinge2 converges too slowly for a tight comparison: 1e-2 m/s apart after 1 000 sweeps).
-  for (int mask : {1, 2, 4, 8, 16, 5, 12, 17, 24}) {
+  for (int mask : {0, 1, 2, 4, 8, 16, 5, 12, 17, 24}) {
     WorldSettings settings;
     settings.step = 0.01;
     settings.iterations = 1000;
