@@ -18,6 +18,11 @@ class CyclicBlockTridiagonal {
   /// (so A(i + 1, i) = off[i]^T); needs n >= 3.
   void factor(const std::vector<Eigen::Matrix2d>& diag, const std::vector<Eigen::Matrix2d>& off);
 
+  /// @brief The same with A(i + 1 mod n, i) given as lower[i]: a caller whose blocks are
+  /// symmetric up to rounding passes them as both (the factor then rounds as theirs did).
+  void factor(const std::vector<Eigen::Matrix2d>& diag, const std::vector<Eigen::Matrix2d>& upper,
+              const std::vector<Eigen::Matrix2d>& lower);
+
   /// @brief Solves A x = b in place with the last factorisation.
   void solve(std::vector<Eigen::Vector2d>* b) const;
 
@@ -25,6 +30,7 @@ class CyclicBlockTridiagonal {
   std::vector<Eigen::Matrix2d> pivot_inv_;  ///< D_i^-1
   std::vector<Eigen::Matrix2d> sub_;        ///< L(i + 1, i)
   std::vector<Eigen::Matrix2d> last_;       ///< L(n - 1, i)
+  std::vector<Eigen::Matrix2d> lower_;      ///< scratch: the transposed upper blocks
 };
 
 }  // namespace tracked_planner::physics

@@ -4,6 +4,8 @@
 
 #include <Eigen/Core>
 
+#include "tracked_planner/physics/cyclic_block_tridiagonal.h"
+
 namespace tracked_planner::physics {
 
 /// @brief Post-stabilisation of one closed chain loop in its track plane (Cline & Pai 2003):
@@ -13,9 +15,8 @@ namespace tracked_planner::physics {
 /// A link is (x, z, theta) in its carrier's plane: origin mid-chord on the pitch line, its
 /// hinges at +/- half_pitch along (cos theta, sin theta). Hinge i joins link i's front anchor
 /// to link i + 1's rear anchor (cyclic), two rows each. J M^-1 J^T is then a cyclic block
-/// tridiagonal matrix of 2 x 2 blocks, factored directly in O(N) (block LDL^T with the last
-/// block row filled in), not iterated: the slow modes that Gauss-Seidel leaves on a 40-link
-/// loop are solved exactly.
+/// tridiagonal matrix of 2 x 2 blocks, factored directly (CyclicBlockTridiagonal), not
+/// iterated.
 class LoopProjection {
  public:
   /// @brief One link's in-plane pose and inverse mass and inertia (about the hinge axis).
@@ -40,17 +41,14 @@ class LoopProjection {
  private:
   /// Factors J M^-1 J^T at `links` (needs at least 3 links).
   void factor(const std::vector<Link>& links, double half_pitch);
-  /// Solves (J M^-1 J^T) x = b in place with the last factorisation.
-  void solve(std::vector<Eigen::Vector2d>* b) const;
   /// dq = M^-1 J^T lambda added to each link's (x, z, theta) increment.
   void applyJt(const std::vector<Link>& links, double half_pitch,
                const std::vector<Eigen::Vector2d>& lambda, std::vector<Eigen::Vector3d>* dq) const;
 
   // Scratch, kept to avoid allocations per step.
-  std::vector<Eigen::Vector2d> perp_;       ///< (-sin theta, cos theta) per link
-  std::vector<Eigen::Matrix2d> pivot_inv_;  ///< D_i^-1 of the block LDL^T
-  std::vector<Eigen::Matrix2d> sub_;        ///< L_{i+1,i}
-  std::vector<Eigen::Matrix2d> last_;       ///< L_{N-1,i}
+  std::vector<Eigen::Vector2d> perp_;        ///< (-sin theta, cos theta) per link
+  std::vector<Eigen::Matrix2d> diag_, off_;  ///< blocks of J M^-1 J^T
+  CyclicBlockTridiagonal matrix_;
   std::vector<Eigen::Vector2d> rhs_;
   std::vector<Eigen::Vector3d> dq_;
 };

@@ -347,18 +347,23 @@ void WorldStepper::addContactRows(const StepContact& sc, int index) {
   const double erp = (mode & dContactSoftERP) ? c.surface.soft_erp : erp_;
   const double depth = std::max(0.0, c.geom.depth - dWorldGetContactSurfaceLayer(world_));
   const double motion_n = (mode & dContactMotionN) ? c.surface.motionN : 0.0;
+  // A row along d at the contact point, remembered there for the warm start.
+  const auto along = [&](const Eigen::Vector3d& d) -> RowSolver::Row& {
+    RowSolver::Row& r = addRow(owner, b1, b2);
+    r.l1 = d;
+    r.a1 = r1.cross(d);
+    if (b2 >= 0) {
+      r.l2 = -d;
+      r.a2 = -r2.cross(d);
+    }
+    where_.back() = {p, n};
+    return r;
+  };
   const int normal = static_cast<int>(solver_.rows.size());
-  RowSolver::Row& r = addRow(owner, b1, b2);
-  r.l1 = n;
-  r.a1 = r1.cross(n);
-  if (b2 >= 0) {
-    r.l2 = -n;
-    r.a2 = -r2.cross(n);
-  }
+  RowSolver::Row& r = along(n);
   r.rhs = std::min(fps_ * erp * depth + motion_n, dWorldGetContactMaxCorrectingVel(world_));
   if (mode & dContactSoftCFM) r.cfm = c.surface.soft_cfm * fps_;
   r.lo = 0.0;
-  where_.back() = {p, n};
   if (c.surface.mu <= 0.0 && !((mode & dContactMu2) && c.surface.mu2 > 0.0)) return;
   Eigen::Vector3d t1, t2;
   if (mode & dContactFDir1) {
@@ -371,14 +376,7 @@ void WorldStepper::addContactRows(const StepContact& sc, int index) {
   const auto friction = [&](const Eigen::Vector3d& t, double mu, bool approx, int motion_flag,
                             double motion, int slip_flag, double slip) {
     if (mu <= 0.0) return;
-    RowSolver::Row& f = addRow(owner, b1, b2);
-    f.l1 = t;
-    f.a1 = r1.cross(t);
-    if (b2 >= 0) {
-      f.l2 = -t;
-      f.a2 = -r2.cross(t);
-    }
-    where_.back() = {p, n};
+    RowSolver::Row& f = along(t);
     if (mode & motion_flag) f.rhs = motion;
     if (mode & slip_flag) f.cfm = slip * fps_;
     if (approx) {
