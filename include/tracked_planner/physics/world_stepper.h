@@ -75,6 +75,8 @@ class WorldStepper {
   /// Rows of loop l; `owner`: the joints_ index of its first hinge, advanced past its last.
   void addLoopRows(int l, int* owner);
   void addContactRows(const StepContact& c, int index);
+  /// `b` repeats `a` from the other side: frictionless, same point, opposite normal and target.
+  static bool mirrors(const StepContact& a, const StepContact& b);
 
   dWorldID world_;
   std::vector<dBodyID> bodies_;
@@ -91,6 +93,7 @@ class WorldStepper {
   std::unordered_map<uint64_t, int> pair_count_;  ///< contacts so far per body pair
   uint64_t contact_key_ = 0;
   int contact_row_ = 0;
+  int last_contact_row_ = 0;  ///< the last contact's normal row
   struct Where {
     Eigen::Vector3d pos = Eigen::Vector3d::Zero(), normal = Eigen::Vector3d::Zero();
   };

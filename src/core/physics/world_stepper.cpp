@@ -333,6 +333,19 @@ void WorldStepper::addLoopRows(int l, int* owner) {
   }
 }
 
+bool WorldStepper::mirrors(const StepContact& a, const StepContact& b) {
+  const dContact& x = a.contact;
+  const dContact& y = b.contact;
+  const auto frictionless = [](const dContact& c) {
+    return c.surface.mode == dContactMotionN && c.surface.mu <= 0.0 && c.geom.depth == 0.0;
+  };
+  return a.b1 == b.b1 && a.b2 == b.b2 && frictionless(x) && frictionless(y) &&
+         x.surface.motionN == -y.surface.motionN &&
+         std::equal(x.geom.pos, x.geom.pos + 3, y.geom.pos) &&
+         x.geom.normal[0] == -y.geom.normal[0] && x.geom.normal[1] == -y.geom.normal[1] &&
+         x.geom.normal[2] == -y.geom.normal[2];
+}
+
 void WorldStepper::addContactRows(const StepContact& sc, int index) {
   const dContact& c = sc.contact;
   const int mode = c.surface.mode;
@@ -430,7 +443,14 @@ void WorldStepper::step(double h, const std::vector<StepContact>& contacts,
     }
   }
   for (size_t c = 0; c < contacts.size(); ++c)
-    addContactRows(contacts[c], static_cast<int>(c));
+    // A frictionless contact and its mirror at the same point (the planar joint's
+    // translational row) are one bilateral row.
+    if (c > 0 && mirrors(contacts[c - 1], contacts[c])) {
+      solver_.rows[last_contact_row_].lo = -std::numeric_limits<double>::infinity();
+    } else {
+      last_contact_row_ = static_cast<int>(solver_.rows.size());
+      addContactRows(contacts[c], static_cast<int>(c));
+    }
 
   // Unconstrained velocities, with ODE's implicit gyroscopic torque.
   dVector3 g;

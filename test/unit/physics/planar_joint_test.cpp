@@ -9,6 +9,7 @@
 #include "tracked_planner/physics/ode_runtime.h"
 #include "tracked_planner/physics/ode_world.h"
 #include "tracked_planner/physics/planar_joint.h"
+#include "tracked_planner/physics/world_stepper.h"
 
 namespace tracked_planner::physics {
 namespace {
@@ -120,13 +121,15 @@ TEST(PlanarJoint, RotationalRowsAreTheDerivativeOfTheMisalignment) {
   std::printf("planar rotational rows: worst relative error %.2e over 200 aligned states\n", worst);
 }
 
-// ODE solves exactly these rows: after one step the new velocities satisfy J v' = rhs.
+// ODE solves exactly these rows: after one step the new velocities satisfy J v' = rhs; so does
+// the loop-block stepper (which takes the translational contact pair as one bilateral row).
 TEST(PlanarJoint, OdeSolvesTheRowsInTheStep) {
   ensureOdeThread();
   const unsigned seed = 99;
   std::mt19937 rng(seed);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
-  for (int trial = 0; trial < 20; ++trial) {
+  for (int trial = 0; trial < 40; ++trial) {
+    const bool stepper = trial >= 20;
     const double erp = 0.2, h = 0.01;
     WorldSettings settings;
     settings.step = h;
@@ -155,6 +158,11 @@ TEST(PlanarJoint, OdeSolvesTheRowsInTheStep) {
     const Eigen::Matrix3d r2 = bodyRotation(body[1]);
     const Eigen::Vector3d axis1 = r1.transpose() * (r2 * n_local);
     PlanarJoint joint(world, body[0], body[1], n_local, a_local, axis1);
+    if (stepper) {
+      ode.setStepper(std::make_unique<WorldStepper>(world, std::vector<dBodyID>{body[0], body[1]},
+                                                    std::vector<WorldStepper::LoopSpec>{},
+                                                    settings.iterations));
+    }
     for (auto& b : body) {
       dBodySetLinearVel(b, u(rng), u(rng), u(rng));
       dBodySetAngularVel(b, u(rng), u(rng), u(rng));
