@@ -442,7 +442,7 @@ void WorldStepper::step(double h, const std::vector<StepContact>& contacts,
                     kLimotSlot, true);
     }
   }
-  for (size_t c = 0; c < contacts.size(); ++c)
+  for (size_t c = 0; c < contacts.size(); ++c) {
     // A frictionless contact and its mirror at the same point (the planar joint's
     // translational row) are one bilateral row.
     if (c > 0 && mirrors(contacts[c - 1], contacts[c])) {
@@ -451,6 +451,7 @@ void WorldStepper::step(double h, const std::vector<StepContact>& contacts,
       last_contact_row_ = static_cast<int>(solver_.rows.size());
       addContactRows(contacts[c], static_cast<int>(c));
     }
+  }
 
   // Unconstrained velocities, with ODE's implicit gyroscopic torque.
   dVector3 g;
