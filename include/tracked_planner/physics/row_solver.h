@@ -45,9 +45,9 @@ class RowSolver {
     int hinges = 0;
   };
 
-  std::vector<Body> bodies;  ///< @brief Velocities in: unconstrained; out: constrained.
-  std::vector<Row> rows;     ///< @brief The rows; lambda out: the impulses.
-  std::vector<Loop> loops;   ///< @brief Loops over rows (needs at least 3 hinges each).
+  std::vector<Body> bodies;  ///< Velocities in: unconstrained; out: constrained.
+  std::vector<Row> rows;     ///< The rows; lambda out: the impulses.
+  std::vector<Loop> loops;   ///< Loops over rows (needs at least 3 hinges each).
 
   /// @brief Runs `sweeps` sweeps (alternately forward and backward over the free rows).
   void solve(int sweeps);

@@ -86,6 +86,7 @@ class WorldStepper {
   std::vector<int> loop_joint_;  ///< per loop hinge (loop-major): its index in joints_
   int sweeps_;
   double h_ = 0.0, fps_ = 0.0, erp_ = 0.0, cfm_ = 0.0;
+  double surface_layer_ = 0.0, max_correcting_vel_ = 0.0;  ///< the world's, read per step
   RowSolver solver_;
   std::vector<int> owner_;       ///< per row: joint index, or -(contact index + 1)
   std::vector<uint64_t> key_;    ///< per row: what it is, the same from step to step

@@ -1,5 +1,7 @@
 #include "tracked_planner/physics/cyclic_block_tridiagonal.h"
 
+#include <cassert>
+
 #include <Eigen/LU>
 
 namespace tracked_planner::physics {
@@ -16,6 +18,7 @@ void CyclicBlockTridiagonal::factor(const std::vector<Eigen::Matrix2d>& diag,
                                     const std::vector<Eigen::Matrix2d>& upper,
                                     const std::vector<Eigen::Matrix2d>& lower) {
   const size_t n = diag.size();
+  assert(n >= 3 && upper.size() == n && lower.size() == n);
   pivot_inv_.resize(n);
   sub_.resize(n);
   last_.resize(n);

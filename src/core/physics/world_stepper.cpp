@@ -43,8 +43,11 @@ Eigen::Matrix3d cross(const Eigen::Vector3d& v) {
 WorldStepper::WorldStepper(dWorldID world, const std::vector<dBodyID>& bodies,
                            std::vector<LoopSpec> loops, int sweeps)
     : world_(world), bodies_(bodies), loops_(std::move(loops)), sweeps_(sweeps) {
-  for (size_t b = 0; b < bodies_.size(); ++b)
+  for (size_t b = 0; b < bodies_.size(); ++b) {
+    if (dBodyIsKinematic(bodies_[b]))
+      throw Error(Status::kInvalidInput, "the loop-block solver steps dynamic bodies only");
     index_[bodies_[b]] = static_cast<int>(b);
+  }
   std::vector<dJointID> loop_hinges;
   for (const LoopSpec& l : loops_)
     loop_hinges.insert(loop_hinges.end(), l.hinges.begin(), l.hinges.end());
@@ -349,6 +352,8 @@ bool WorldStepper::mirrors(const StepContact& a, const StepContact& b) {
 void WorldStepper::addContactRows(const StepContact& sc, int index) {
   const dContact& c = sc.contact;
   const int mode = c.surface.mode;
+  if (mode & (dContactBounce | dContactRolling))
+    throw Error(Status::kInvalidInput, "the loop-block solver has no bouncing or rolling contacts");
   const int b1 = indexOf(sc.b1), b2 = indexOf(sc.b2);
   const int owner = -(index + 1);
   const uint64_t pair =
@@ -358,7 +363,7 @@ void WorldStepper::addContactRows(const StepContact& sc, int index) {
   const Eigen::Vector3d n = vec(c.geom.normal), p = vec(c.geom.pos);
   const Eigen::Vector3d r1 = p - position(b1), r2 = p - position(b2);
   const double erp = (mode & dContactSoftERP) ? c.surface.soft_erp : erp_;
-  const double depth = std::max(0.0, c.geom.depth - dWorldGetContactSurfaceLayer(world_));
+  const double depth = std::max(0.0, c.geom.depth - surface_layer_);
   const double motion_n = (mode & dContactMotionN) ? c.surface.motionN : 0.0;
   // A row along d at the contact point, remembered there for the warm start.
   const auto along = [&](const Eigen::Vector3d& d) -> RowSolver::Row& {
@@ -374,7 +379,7 @@ void WorldStepper::addContactRows(const StepContact& sc, int index) {
   };
   const int normal = static_cast<int>(solver_.rows.size());
   RowSolver::Row& r = along(n);
-  r.rhs = std::min(fps_ * erp * depth + motion_n, dWorldGetContactMaxCorrectingVel(world_));
+  r.rhs = std::min(fps_ * erp * depth + motion_n, max_correcting_vel_);
   if (mode & dContactSoftCFM) r.cfm = c.surface.soft_cfm * fps_;
   r.lo = 0.0;
   if (c.surface.mu <= 0.0 && !((mode & dContactMu2) && c.surface.mu2 > 0.0)) return;
@@ -412,6 +417,8 @@ void WorldStepper::step(double h, const std::vector<StepContact>& contacts,
   fps_ = 1.0 / h;
   erp_ = dWorldGetERP(world_);
   cfm_ = dWorldGetCFM(world_);
+  surface_layer_ = dWorldGetContactSurfaceLayer(world_);
+  max_correcting_vel_ = dWorldGetContactMaxCorrectingVel(world_);
   const size_t nb = bodies_.size();
   rotation_.resize(nb);
   for (size_t b = 0; b < nb; ++b)
