@@ -72,13 +72,13 @@ WorldStepper::WorldStepper(dWorldID world, const std::vector<dBodyID>& bodies,
       joints_.push_back(j);
     }
   }
+  first_loop_joint_ = static_cast<int>(joints_.size());
   for (size_t l = 0; l < loops_.size(); ++l) {
     for (dJointID id : loops_[l].hinges) {
       Joint j;
       j.id = id;
       j.type = dJointTypeHinge;
       j.loop = static_cast<int>(l);
-      loop_joint_.push_back(static_cast<int>(joints_.size()));
       joints_.push_back(j);
     }
   }
@@ -111,7 +111,7 @@ WorldStepper::WorldStepper(dWorldID world, const std::vector<dBodyID>& bodies,
     }
   }
   // RowSolver's loop blocks: hinge i's second body is hinge i + 1's first, cyclically.
-  size_t first = loop_joint_.empty() ? 0 : static_cast<size_t>(loop_joint_.front());
+  size_t first = static_cast<size_t>(first_loop_joint_);
   for (const LoopSpec& l : loops_) {
     const size_t n = l.hinges.size();
     bool ok = n >= 3;
@@ -430,7 +430,7 @@ void WorldStepper::step(double h, const std::vector<StepContact>& contacts,
   where_.clear();
   joint_rows_.assign(joints_.size(), 0);
   pair_count_.clear();
-  int owner = loop_joint_.empty() ? 0 : loop_joint_.front();
+  int owner = first_loop_joint_;
   for (size_t l = 0; l < loops_.size(); ++l) {
     RowSolver::Loop block;
     block.first_row = static_cast<int>(solver_.rows.size());
