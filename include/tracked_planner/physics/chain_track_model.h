@@ -31,7 +31,7 @@ class ChainTrackModel : public VehicleModel {
   bool isWheel(dBodyID body) const override;
   void finishStep() override;
   void endStep() override;
-  size_t solverStateSize() const override { return warm_.size() * kWarmDoubles; }
+  size_t solverStateSize() const override;
   void saveSolverState(double* out) const override;
   void restoreSolverState(const double* in) override;
   void clearSolverState() override;
@@ -50,6 +50,10 @@ class ChainTrackModel : public VehicleModel {
   /// @brief Travel of loop `loop`'s idler from its built position along the tensioner axis (m,
   /// positive outward: the chain got longer or sank into the wheels).
   double tensionerTravel(int loop) const;
+  /// @brief How far inside its built position an idler's inner stop is (m): a chain of the
+  /// built length leaves its idler floating, the pretension carried by the links (a stop at
+  /// the built position would share the load with them in any proportion).
+  static constexpr double kInnerStopClearance = 0.003;
   /// @brief Every hinge anchor separation of one loop in chain order (m).
   std::vector<double> loopHingeGaps(int loop) const;
   /// @brief Sum of the hinge anchor separations of one loop (m).

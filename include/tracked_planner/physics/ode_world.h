@@ -46,11 +46,8 @@ class OdeWorld {
   /// @brief Steps with `stepper` instead of QuickStep from now on (contacts are then kept
   /// for it instead of becoming ODE joints).
   void setStepper(std::unique_ptr<WorldStepper> stepper) { stepper_ = std::move(stepper); }
-  /// @brief The stepper's next step starts cold (after a restore: its impulses are not part
-  /// of a snapshot).
-  void clearStepperWarmStart() {
-    if (stepper_) stepper_->clearWarmStart();
-  }
+  /// @brief The stepper set by setStepper(), or null (QuickStep).
+  WorldStepper* stepper() const { return stepper_.get(); }
   /// @brief Advances one fixed step (QuickStep or the stepper) and empties the step group.
   ///
   /// `seed` seeds QuickStep's row shuffling for this step when settings().deterministic (on the

@@ -47,19 +47,28 @@ class WorldStepper {
   void step(double h, const std::vector<StepContact>& contacts,
             std::vector<Eigen::Vector3d>* contact_forces);
 
+  /// @brief Doubles saveWarmStart() writes: the last step's impulses are state (the next
+  /// step starts from them), so a snapshot holds them for bitwise restores.
+  size_t warmStartSize() const { return 1 + kWarmRowDoubles * warm_capacity_; }
+  /// @brief Writes warmStartSize() doubles: a count, then per row its key (two exact 32-bit
+  /// halves), impulse, and contact point and normal; unused slots are zero.
+  void saveWarmStart(double* out) const;
+  /// @brief Reads what saveWarmStart() wrote; the next step starts from those impulses.
+  void restoreWarmStart(const double* in);
   /// @brief Forgets the last step's impulses: the next step starts its rows at zero.
-  void clearWarmStart() { warm_.clear(); }
+  void clearWarmStart();
 
  private:
   struct Joint {
     dJointID id = nullptr;
     int type = 0;
     int b1 = -1, b2 = -1;
-    Eigen::Vector3d rel_pos = Eigen::Vector3d::Zero();            ///< fixed: R1^T (p1 - p2), as ODE
+    Eigen::Vector3d rel_pos = Eigen::Vector3d::Zero();  ///< fixed: R1^T (p1 - p2); PR: offset
     Eigen::Quaterniond rel_rot = Eigen::Quaterniond::Identity();  ///< fixed: R2^T R1
-    Eigen::Vector3d axis2 = Eigen::Vector3d::Zero();  ///< hinge: its axis in body 2's frame
-    double s0 = 1.0, c0 = 0.0;                        ///< hinge2: the axes' built angle
-    int loop = -1;                                    ///< loop hinges: their loop
+    Eigen::Vector3d axis2 = Eigen::Vector3d::Zero();    ///< hinge, PR: the axis in body 2's frame
+    Eigen::Vector3d anchor2 = Eigen::Vector3d::Zero();  ///< PR: body 2's anchor, its frame
+    double s0 = 1.0, c0 = 0.0;                          ///< hinge2: the axes' built angle
+    int loop = -1;                                      ///< loop hinges: their loop
   };
 
   int indexOf(dBodyID body) const;
@@ -68,9 +77,9 @@ class WorldStepper {
   void addPointRows(int owner, const Joint& j, const Eigen::Vector3d& p1, const Eigen::Vector3d& p2,
                     const Eigen::Vector3d axes[3], const double k[3]);
   /// A limit-or-motor row as ODE's addLimot builds it, keyed by `slot` within its joint;
-  /// `can_limit`: the joint's stops apply to this axis.
+  /// `can_limit`: the joint's stops apply to this axis; `linear`: a slide along it.
   void addLimitMotor(int owner, const Joint& j, const Eigen::Vector3d& axis, double angle,
-                     int param_base, int slot, bool can_limit);
+                     int param_base, int slot, bool can_limit, bool linear = false);
   void addJointRows(int owner);
   /// Rows of loop l; `owner`: the joints_ index of its first hinge, advanced past its last.
   void addLoopRows(int l, int* owner);
@@ -100,11 +109,21 @@ class WorldStepper {
     Eigen::Vector3d pos = Eigen::Vector3d::Zero(), normal = Eigen::Vector3d::Zero();
   };
   struct Warm {
+    uint64_t key = 0;
     double lambda = 0.0;
     Where where;
   };
+  static constexpr size_t kWarmRowDoubles = 9;
+  /// Warm-start rows kept per joint and per body (its contacts and planar rows): the
+  /// flippered chain's 370 joints and 195 bodies use 1 450-1 850 rows of these 2 670; rows
+  /// beyond them start cold.
+  static constexpr size_t kWarmRowsPerJoint = 3, kWarmRowsPerBody = 8;
+  void indexWarmStart();
+
   std::vector<Where> where_;  ///< per row: its contact's point and normal (contact rows)
-  std::unordered_map<uint64_t, Warm> warm_;  ///< last step's impulse per row key
+  size_t warm_capacity_ = 0;  ///< rows whose impulses carry to the next step
+  std::vector<Warm> warm_;    ///< last step's rows, in row order, at most warm_capacity_
+  std::unordered_map<uint64_t, int> warm_index_;  ///< warm_ index per row key
   std::vector<Eigen::Matrix3d> rotation_;
 };
 

@@ -160,7 +160,7 @@ void ChainTrackModel::addInnerStops() {
   for (const LoopPair& pair : pairs_) {
     for (const Loop& loop : pair.loop) {
       if (!loop.tensioner || dJointGetType(loop.tensioner) != dJointTypeHinge2) continue;
-      const double travel = travelOf(loop);
+      const double travel = travelOf(loop) + kInnerStopClearance;
       if (travel >= 0.0) continue;
       const Eigen::Vector3d n = bodyRotation(loop.carrier) * loop.tensioner_axis;
       const dReal* at = dBodyGetPosition(loop.idler);
@@ -321,24 +321,29 @@ void ChainTrackModel::projectLoop(const Loop& loop, bool positions, bool velocit
   }
 }
 
+size_t ChainTrackModel::solverStateSize() const {
+  return warm_.size() * kWarmDoubles + (world_.stepper() ? world_.stepper()->warmStartSize() : 0);
+}
+
 void ChainTrackModel::saveSolverState(double* out) const {
   for (const WarmJoint& w : warm_) {
     out = std::copy(w.force, w.force + 3, out);
     out = std::copy(w.torque, w.torque + 3, out);
   }
+  if (world_.stepper()) world_.stepper()->saveWarmStart(out);
 }
 
 void ChainTrackModel::restoreSolverState(const double* in) {
-  world_.clearStepperWarmStart();
   for (WarmJoint& w : warm_) {
     std::copy(in, in + 3, w.force);
     std::copy(in + 3, in + 6, w.torque);
     in += kWarmDoubles;
   }
+  if (world_.stepper()) world_.stepper()->restoreWarmStart(in);
 }
 
 void ChainTrackModel::clearSolverState() {
-  world_.clearStepperWarmStart();
+  if (world_.stepper()) world_.stepper()->clearWarmStart();
   for (WarmJoint& w : warm_) {
     std::fill(w.force, w.force + 3, 0.0);
     std::fill(w.torque, w.torque + 3, 0.0);
@@ -407,7 +412,7 @@ std::vector<Eigen::Vector2d> ChainTrackModel::buildLoopBodies(const LoopSpec& sp
       } else {
         // Constant-force tensioner: the idler slides along its travel (a PR joint: prismatic
         // inward axis, then the axle) pushed out by the pretension (applyPretension()), with
-        // a stop at the built position and one tensioner_travel further out. Whatever the
+        // a stop just inside the built position and one at tensioner_travel. Whatever the
         // links' sinking into the wheels and the solver's stretch of the hinges take up, the
         // chain carries the pretension; loads from the ground cannot push the idler in.
         wheel.hinge = dJointCreatePR(world_.world(), nullptr);
@@ -415,7 +420,7 @@ std::vector<Eigen::Vector2d> ChainTrackModel::buildLoopBodies(const LoopSpec& sp
         dJointSetPRAnchor(wheel.hinge, w.x, y, w.z);
         dJointSetPRAxis1(wheel.hinge, -dir.x(), 0.0, -dir.y());
         dJointSetPRAxis2(wheel.hinge, 0.0, 1.0, 0.0);
-        dJointSetPRParam(wheel.hinge, dParamLoStop, 0.0);
+        dJointSetPRParam(wheel.hinge, dParamLoStop, -kInnerStopClearance);
         dJointSetPRParam(wheel.hinge, dParamHiStop, t.tensioner_travel);
         if (!loop->tensioner) loop->tension = spec.tension;
       }

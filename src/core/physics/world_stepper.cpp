@@ -61,10 +61,10 @@ WorldStepper::WorldStepper(dWorldID world, const std::vector<dBodyID>& bodies,
       seen.push_back(id);
       if (std::find(loop_hinges.begin(), loop_hinges.end(), id) != loop_hinges.end()) continue;
       if (type != dJointTypeFixed && type != dJointTypeHinge && type != dJointTypeHinge2 &&
-          type != dJointTypeAMotor)
+          type != dJointTypePR && type != dJointTypeAMotor)
         throw Error(Status::kInvalidInput,
-                    "the loop-block solver handles fixed, hinge, hinge2 and angular motor "
-                    "joints, not ODE joint type " +
+                    "the loop-block solver handles fixed, hinge, hinge2, prismatic-rotoide and "
+                    "angular motor joints, not ODE joint type " +
                         std::to_string(type));
       Joint j;
       j.id = id;
@@ -102,6 +102,24 @@ WorldStepper::WorldStepper(dWorldID world, const std::vector<dBodyID>& bodies,
       j.axis2 = r2.transpose() * vec(a);
     } else if (j.type == dJointTypeAMotor && dJointGetAMotorMode(j.id) != dAMotorUser) {
       throw Error(Status::kInvalidInput, "the loop-block solver handles user-mode angular motors");
+    } else if (j.type == dJointTypePR) {
+      if (j.b2 < 0)
+        throw Error(Status::kInvalidInput, "the loop-block solver's PR joints join two bodies");
+      if (dJointGetPRParam(j.id, dParamFMax2) > 0.0 ||
+          dJointGetPRParam(j.id, dParamLoStop2) > -M_PI ||
+          dJointGetPRParam(j.id, dParamHiStop2) < M_PI)
+        throw Error(Status::kInvalidInput,
+                    "the loop-block solver's PR joints have a free rotoide (no motor, no stops)");
+      // ODE keeps body 2's anchor and, in body 1's frame, the point that meets it at
+      // position 0: recovered from the anchor and the current position.
+      dVector3 a, p, r;
+      dJointGetPRAnchor(j.id, a);
+      dJointGetPRAxis1(j.id, p);
+      dJointGetPRAxis2(j.id, r);
+      const Eigen::Vector3d p1 = bodyPosition(dJointGetBody(j.id, 0));
+      j.anchor2 = r2.transpose() * (vec(a) - p2);
+      j.rel_pos = r1.transpose() * (vec(a) + dJointGetPRPosition(j.id) * vec(p) - p1);
+      j.axis2 = r2.transpose() * vec(r);
     } else if (j.type == dJointTypeHinge2) {
       dVector3 a1, a2;
       dJointGetHinge2Axis1(j.id, a1);
@@ -125,6 +143,48 @@ WorldStepper::WorldStepper(dWorldID world, const std::vector<dBodyID>& bodies,
                   "a loop needs at least 3 hinges, each joining its link to the next");
     first += n;
   }
+  // Row keys hold a body index in 20 bits and a joint index in 55.
+  if (bodies_.size() >= (size_t{1} << 20) - 1)
+    throw Error(Status::kInvalidInput, "the loop-block solver steps fewer than 2^20 bodies");
+  warm_capacity_ = kWarmRowsPerJoint * joints_.size() + kWarmRowsPerBody * bodies_.size();
+}
+
+void WorldStepper::indexWarmStart() {
+  warm_index_.clear();
+  for (size_t i = 0; i < warm_.size(); ++i)
+    warm_index_[warm_[i].key] = static_cast<int>(i);
+}
+
+void WorldStepper::clearWarmStart() {
+  warm_.clear();
+  warm_index_.clear();
+}
+
+void WorldStepper::saveWarmStart(double* out) const {
+  std::fill(out, out + warmStartSize(), 0.0);
+  *out++ = static_cast<double>(warm_.size());
+  for (const Warm& w : warm_) {
+    *out++ = static_cast<double>(w.key >> 32);
+    *out++ = static_cast<double>(w.key & 0xffffffffu);
+    *out++ = w.lambda;
+    out = std::copy(w.where.pos.data(), w.where.pos.data() + 3, out);
+    out = std::copy(w.where.normal.data(), w.where.normal.data() + 3, out);
+  }
+}
+
+void WorldStepper::restoreWarmStart(const double* in) {
+  const double count = *in++;
+  if (!(count >= 0.0 && count <= static_cast<double>(warm_capacity_)))
+    throw Error(Status::kInvalidInput, "snapshot: bad warm-start row count");
+  warm_.resize(static_cast<size_t>(count));
+  for (Warm& w : warm_) {
+    w.key = (static_cast<uint64_t>(in[0]) << 32) | static_cast<uint64_t>(in[1]);
+    w.lambda = in[2];
+    w.where.pos = Eigen::Vector3d(in[3], in[4], in[5]);
+    w.where.normal = Eigen::Vector3d(in[6], in[7], in[8]);
+    in += kWarmRowDoubles;
+  }
+  indexWarmStart();
 }
 
 int WorldStepper::indexOf(dBodyID body) const {
@@ -177,7 +237,8 @@ void WorldStepper::addPointRows(int owner, const Joint& j, const Eigen::Vector3d
 }
 
 void WorldStepper::addLimitMotor(int owner, const Joint& j, const Eigen::Vector3d& axis,
-                                 double angle, int param_base, int slot, bool can_limit) {
+                                 double angle, int param_base, int slot, bool can_limit,
+                                 bool linear) {
   const auto param = [&](int p) {
     const int which = p + param_base;
     switch (j.type) {
@@ -185,6 +246,8 @@ void WorldStepper::addLimitMotor(int owner, const Joint& j, const Eigen::Vector3
         return dJointGetHingeParam(j.id, which);
       case dJointTypeHinge2:
         return dJointGetHinge2Param(j.id, which);
+      case dJointTypePR:
+        return dJointGetPRParam(j.id, which);
       default:
         return dJointGetAMotorParam(j.id, which);
     }
@@ -207,8 +270,21 @@ void WorldStepper::addLimitMotor(int owner, const Joint& j, const Eigen::Vector3
   if (limit && lo == hi) powered = false;
   joint_rows_[owner] = slot;  // the row keeps its key whether the joint's other rows are there
   RowSolver::Row& r = addRow(owner, j.b1, j.b2);
-  r.a1 = axis;
-  if (j.b2 >= 0) r.a2 = -axis;
+  // A linear row acts at the point halfway between the bodies, as ODE's: no torque couple.
+  const Eigen::Vector3d ltd = linear && j.b2 >= 0
+                                  ? (0.5 * (position(j.b2) - position(j.b1))).cross(axis)
+                                  : Eigen::Vector3d::Zero();
+  if (linear) {
+    r.l1 = axis;
+    r.a1 = ltd;
+    if (j.b2 >= 0) {
+      r.l2 = -axis;
+      r.a2 = ltd;
+    }
+  } else {
+    r.a1 = axis;
+    if (j.b2 >= 0) r.a2 = -axis;
+  }
   if (powered) {
     r.cfm = param(dParamCFM) * fps_;
     if (!limit) {
@@ -222,8 +298,18 @@ void WorldStepper::addLimitMotor(int owner, const Joint& j, const Eigen::Vector3
       if (vel > 0.0 || (vel == 0.0 && limit == 2)) fm = -fm;
       if ((limit == 1 && vel > 0.0) || (limit == 2 && vel < 0.0)) fm *= param(dParamFudgeFactor);
       const Eigen::Vector3d t = fm * axis;
-      dBodyAddTorque(bodies_[j.b1], -t.x(), -t.y(), -t.z());
-      if (j.b2 >= 0) dBodyAddTorque(bodies_[j.b2], t.x(), t.y(), t.z());
+      if (linear) {
+        const Eigen::Vector3d c = -fm * ltd;
+        dBodyAddForce(bodies_[j.b1], -t.x(), -t.y(), -t.z());
+        dBodyAddTorque(bodies_[j.b1], c.x(), c.y(), c.z());
+        if (j.b2 >= 0) {
+          dBodyAddForce(bodies_[j.b2], t.x(), t.y(), t.z());
+          dBodyAddTorque(bodies_[j.b2], c.x(), c.y(), c.z());
+        }
+      } else {
+        dBodyAddTorque(bodies_[j.b1], -t.x(), -t.y(), -t.z());
+        if (j.b2 >= 0) dBodyAddTorque(bodies_[j.b2], t.x(), t.y(), t.z());
+      }
     }
   }
   if (limit) {
@@ -299,6 +385,32 @@ void WorldStepper::addJointRows(int owner) {
       angular(n / s, k * (j.c0 * s - j.s0 * c));
       addLimitMotor(owner, j, ax1, dJointGetHinge2Angle1(j.id), 0, kLimotSlot, true);
       addLimitMotor(owner, j, ax2, 0.0, dParamGroup, kLimotSlot + 1, false);  // ODE never stops it
+      break;
+    }
+    case dJointTypePR: {
+      // As ODE: the rotoide axes kept parallel (two angular rows), body 1's point kept on the
+      // prismatic axis through body 2's anchor (two rows across it), the prismatic stops.
+      dVector3 xp, xr;
+      dJointGetPRAxis1(j.id, xp);
+      dJointGetPRAxis2(j.id, xr);
+      const Eigen::Vector3d axp = vec(xp), ax1 = vec(xr), ax2 = r2 * j.axis2;
+      const Eigen::Vector3d q = ax1.cross(axp), b = ax1.cross(ax2);
+      angular(axp, k * b.dot(axp));
+      angular(q, k * b.dot(q));
+      const Eigen::Vector3d wanchor2 = r2 * j.anchor2;
+      const Eigen::Vector3d dist = position(j.b2) + wanchor2 - position(j.b1);
+      const Eigen::Vector3d err = dist - r1 * j.rel_pos;
+      // ODE's body-2 lever of the first row takes body 2's rotoide axis (parallel to body 1's).
+      const Eigen::Vector3d dirs[2] = {ax1, q}, arms2[2] = {ax2, q};
+      for (int i = 0; i < 2; ++i) {
+        RowSolver::Row& r = addRow(owner, j.b1, j.b2);
+        r.l1 = dirs[i];
+        r.a1 = dist.cross(dirs[i]);
+        r.l2 = -dirs[i];
+        r.a2 = arms2[i].cross(wanchor2);
+        r.rhs = k * dirs[i].dot(err);
+      }
+      addLimitMotor(owner, j, axp, dJointGetPRPosition(j.id), 0, kLimotSlot, true, true);
       break;
     }
     default: {
@@ -493,18 +605,19 @@ void WorldStepper::step(double h, const std::vector<StepContact>& contacts,
   // Warm start: each row begins at its impulse of the last step.
   // A contact row only from the same contact: near where it was, facing the same way.
   for (size_t i = 0; i < solver_.rows.size(); ++i) {
-    const auto it = warm_.find(key_[i]);
+    const auto it = warm_index_.find(key_[i]);
+    const Warm* w = it != warm_index_.end() ? &warm_[it->second] : nullptr;
     const bool same =
-        it != warm_.end() &&
-        (owner_[i] >= 0 ||
-         ((it->second.where.pos - where_[i].pos).squaredNorm() < kWarmDistance * kWarmDistance &&
-          it->second.where.normal.dot(where_[i].normal) > kWarmNormalDot));
-    solver_.rows[i].lambda = same ? it->second.lambda : 0.0;
+        w && (owner_[i] >= 0 ||
+              ((w->where.pos - where_[i].pos).squaredNorm() < kWarmDistance * kWarmDistance &&
+               w->where.normal.dot(where_[i].normal) > kWarmNormalDot));
+    solver_.rows[i].lambda = same ? w->lambda : 0.0;
   }
   solver_.solve(sweeps_);
-  warm_.clear();
-  for (size_t i = 0; i < solver_.rows.size(); ++i)
-    warm_[key_[i]] = {solver_.rows[i].lambda, where_[i]};
+  warm_.resize(std::min(solver_.rows.size(), warm_capacity_));
+  for (size_t i = 0; i < warm_.size(); ++i)
+    warm_[i] = {key_[i], solver_.rows[i].lambda, where_[i]};
+  indexWarmStart();
 
   for (size_t b = 0; b < nb; ++b) {
     dBodyID body = bodies_[b];

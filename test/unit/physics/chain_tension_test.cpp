@@ -11,7 +11,8 @@ namespace {
 
 // Issue 16: settled on flat, every tensioner pushes with its pretension within 20 %, and the
 // chain carries it: the idler stands still inside its travel (off both stops, where a stop
-// rather than the links would take the force) and the hinges stay closed.
+// rather than the links would take the force; the inner one is a little inside the built
+// position) and the hinges stay closed.
 void expectPretensionCarried(const RobotConfig& robot) {
   Simulation sim(test::world("flat"), robot.vehicle, ModelType::kChain, robot.world);
   sim.placeRobot(0.0, 0.0, 0.0, 0.0);
@@ -35,7 +36,8 @@ void expectPretensionCarried(const RobotConfig& robot) {
         1e3 * chain.loopHingeError(loop), 1e3 * chain.loopHingeGapSum(loop));
     EXPECT_NEAR(force, pretension, 0.2 * pretension) << "loop " << loop;
     EXPECT_LT(at, travel - 0.005) << "loop " << loop << " idler at its outer stop";
-    EXPECT_GT(at, 0.0005) << "loop " << loop << " idler at its inner stop";
+    EXPECT_GT(at, 0.0005 - ChainTrackModel::kInnerStopClearance)
+        << "loop " << loop << " idler at its inner stop";
     EXPECT_LT(std::abs(at - before[loop]), 0.002) << "loop " << loop << " idler still moving";
     EXPECT_LT(chain.loopHingeError(loop), 0.005) << "loop " << loop;
   }

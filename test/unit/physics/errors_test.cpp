@@ -54,13 +54,6 @@ TEST(Errors, BadWorldSettings) {
   s.chain_solver = "loop_blocks";
   s.chain_warm_start = true;  // QuickStep's own warm start: not the loop-block solver's
   expectStatus(Status::kInvalidInput, [&] { validate(s); });
-  // The loop-block solver reads no PR joint: the constant-force tensioner says so.
-  s = WorldSettings();
-  s.chain_solver = "loop_blocks";
-  VehicleParams constant_force;
-  constant_force.track.tensioner_stiffness = 0.0;
-  expectStatus(Status::kInvalidInput,
-               [&] { Simulation(test::world("flat"), constant_force, ModelType::kChain, s); });
 }
 
 TEST(Errors, StartInsideTheTerrainOrOffTheMap) {

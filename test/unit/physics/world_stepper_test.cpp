@@ -5,6 +5,7 @@
 
 #include "flipper_robot.h"
 #include "physics_test_utils.h"
+#include "tracked_planner/common/status.h"
 #include "tracked_planner/physics/chain_track_model.h"
 #include "tracked_planner/physics/ode_body.h"
 #include "tracked_planner/physics/ode_runtime.h"
@@ -16,8 +17,8 @@ namespace {
 
 // A small mechanism with every joint kind the stepper reads, each in `mask`: a powered hinge
 // with stops (1), a fixed joint (2), a hinge2 whose first axis is a spring (suspension ERP /
-// CFM, 4) and a user-mode angular motor (8) on a free base (16: on the ground, two friction
-// contacts).
+// CFM, 4), a user-mode angular motor (8) and a prismatic-rotoide joint powered into its low
+// stop (32) on a free base (16: on the ground, two friction contacts).
 std::vector<dBodyID> buildMechanism(OdeWorld& world, std::mt19937* rng, int mask) {
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   dWorldID w = world.world();
@@ -76,6 +77,17 @@ std::vector<dBodyID> buildMechanism(OdeWorld& world, std::mt19937* rng, int mask
     dJointSetAMotorParam(motor, dParamVel, 0.3);
     dJointSetAMotorParam(motor, dParamVel2, -1.0);
   }
+  if (mask & 32) {
+    dJointID pr = dJointCreatePR(w, nullptr);
+    dJointAttach(pr, bodies[2], bodies[3]);
+    dJointSetPRAnchor(pr, 1.2, 0.0, 0.35);
+    dJointSetPRAxis1(pr, 0.8, 0.0, 0.6);
+    dJointSetPRAxis2(pr, 0.0, 1.0, 0.0);
+    dJointSetPRParam(pr, dParamLoStop, 0.0);
+    dJointSetPRParam(pr, dParamHiStop, 0.05);
+    dJointSetPRParam(pr, dParamFMax, 2.0);
+    dJointSetPRParam(pr, dParamVel, -0.5);
+  }
   return bodies;
 }
 
@@ -101,7 +113,7 @@ TEST(WorldStepper, StepsLikeAConvergedQuickStep) {
   ensureOdeThread();
   // One joint kind at a time, the contacts, and pairs of them (a fixed joint between a hinge and
   // a hinge2 converges too slowly for a tight comparison: 1e-2 m/s apart after 1 000 sweeps).
-  for (int mask : {0, 1, 2, 4, 8, 16, 5, 12, 17, 24}) {
+  for (int mask : {0, 1, 2, 4, 8, 16, 32, 5, 12, 17, 24, 36}) {
     WorldSettings settings;
     settings.step = 0.01;
     settings.iterations = 1000;
@@ -130,6 +142,33 @@ TEST(WorldStepper, StepsLikeAConvergedQuickStep) {
       }
     }
   }
+}
+
+// Joints it does not model are refused with a typed error, not stepped wrongly.
+TEST(WorldStepper, RejectsJointsItDoesNotModel) {
+  ensureOdeThread();
+  const auto expectRejected = [](auto&& join) {
+    OdeWorld world{WorldSettings()};
+    std::vector<dBodyID> bodies = {dBodyCreate(world.world()), dBodyCreate(world.world())};
+    join(world.world(), bodies);
+    try {
+      WorldStepper(world.world(), bodies, {}, 10);
+      ADD_FAILURE() << "accepted";
+    } catch (const Error& e) {
+      EXPECT_EQ(e.status(), Status::kInvalidInput) << e.what();
+    }
+  };
+  expectRejected([](dWorldID w, const std::vector<dBodyID>& b) {
+    dJointAttach(dJointCreateSlider(w, nullptr), b[0], b[1]);
+  });
+  expectRejected([](dWorldID w, const std::vector<dBodyID>& b) {  // a powered rotoide
+    dJointID pr = dJointCreatePR(w, nullptr);
+    dJointAttach(pr, b[0], b[1]);
+    dJointSetPRParam(pr, dParamFMax2, 1.0);
+  });
+  expectRejected([](dWorldID w, const std::vector<dBodyID>& b) {  // a body it does not step
+    dJointAttach(dJointCreateHinge(w, nullptr), b[0], dBodyCreate(w));
+  });
 }
 
 RobotConfig loopBlockRobot() {
