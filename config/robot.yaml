@@ -51,11 +51,10 @@ limits:
 
 world:
   step: 0.01                 # fixed step (s)
-  iterations: 20             # QuickStep iterations per substep (chain model)
-  chain_solver: quickstep    # or loop_blocks: every sweep solves each loop's hinges directly, 2x real time
-                             # at 4 substeps, not yet the default (docs/findings.md)
-  chain_substeps: 6          # ODE steps per step for the chain: hinge stiffness grows as 1/substep^2
-  chain_erp: 0.95            # the chain world's ERP at the full step (0.76 per substep after rescaling)
+  iterations: 20             # solver sweeps per substep (chain model)
+  chain_solver: loop_blocks  # every sweep solves each loop's hinges directly (2x real time); quickstep: ODE's
+  chain_substeps: 4          # solver steps per step for the chain: hinge stiffness grows as 1/substep^2
+  chain_erp: 0.95            # the chain world's ERP at the full step (0.83 per substep after rescaling)
   chain_projection: 2        # chain loops projected after each step: 0 off, 1 positions, 2 and velocities, 3 velocities only
   chain_projection_threshold: 0.0025 # positions only of loops opened past this (m): moving links the ground
                              # holds every step undoes their friction (docs/findings.md)
@@ -71,10 +70,10 @@ world:
   max_contacts_per_geom: 4   # contacts kept per robot geom against the terrain
   settle_time: 1.0           # settling after placing the robot (s)
   deterministic: true        # seed every step: bitwise reproducible on any thread
-  belt_slip: 3.25e-3         # surface model: longitudinal belt slip (m/s per N), matched to the chain
+  belt_slip: 1.5e-3          # surface model: longitudinal belt slip (m/s per N), matched to the chain's arcs
   materials:                 # mu along the track (fdir1), mu2 across
     track_terrain: {mu: 0.8, mu2: 0.6, soft_erp: 0.8, soft_cfm: 1.0e-5}
-    wheel_track: {mu: 1.2, mu2: 1.2, soft_erp: 0.8, soft_cfm: 1.0e-6}
+    wheel_track: {mu: 0.0, mu2: 0.0, soft_erp: 0.8, soft_cfm: 1.0e-6}  # free wheels roll: no sliding friction
     sprocket_link: {mu: 3.0, mu2: 3.0, soft_erp: 0.8, soft_cfm: 1.0e-6}  # stands in for the teeth
     chassis_terrain: {mu: 0.5, mu2: 0.5, soft_erp: 0.2, soft_cfm: 1.0e-5}
     default: {mu: 0.6, mu2: 0.6, soft_erp: 0.2, soft_cfm: 1.0e-5}

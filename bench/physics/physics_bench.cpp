@@ -248,12 +248,13 @@ int main(int argc, char** argv) {
     RobotConfig config;
     bool chain_only = false;  // a chain solver variant: its surface rows are the robot's own
   };
-  // The flippered chain stepped by the loop-block solver at 4 substeps, beside QuickStep's 6.
-  RobotConfig loop_blocks = shipped("robot.yaml");
-  loop_blocks.world.chain_solver = "loop_blocks";
-  loop_blocks.world.chain_substeps = 4;
+  // The flippered chain stepped by ODE's QuickStep at the 6 substeps it needs for the
+  // pretension, beside the shipped loop-block solver's 4.
+  RobotConfig quickstep = shipped("robot.yaml");
+  quickstep.world.chain_solver = "quickstep";
+  quickstep.world.chain_substeps = 6;
   const std::vector<Robot> robots{{"flippers", shipped("robot.yaml")},
-                                  {"flippers, loop blocks 4 x 20", loop_blocks, true},
+                                  {"flippers, QuickStep 6 x 20", quickstep, true},
                                   {"flipper-less", shipped("robot_flipperless.yaml")}};
   // The flipper-less robot rears up the riser and falls back: only the flippered one's.
   const auto tractionTable = [&robots](const Robot& robot) {

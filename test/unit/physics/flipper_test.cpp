@@ -46,9 +46,12 @@ TEST_P(Flippers, ServoReachesAnUnloadedTarget) {
   EXPECT_FALSE(sim.health().chassis_contact);
 }
 
-// Pressing all four flippers down lifts the robot with the default servo torque; with a
-// torque limit below what carrying the robot takes, the servos saturate and the chassis stays
-// where it was.
+// With a torque limit below what carrying the robot takes, the servos saturate and the chassis
+// stays where it was; with enough torque the same press lifts it. Enough is more than the
+// default 30 N m: carrying a quarter of the ~37 kg robot on a 0.29 m flipper takes about 26 N m
+// flat out, and the braked belts' tips slide outward as the flippers turn down, against
+// mu 0.8 of the normal force at a lever of L sin(angle): about 34 N m at 0.2 rad. The converged
+// chain lifts 0.002 m at 30 N m, 0.184 m at 45 (docs/findings.md, 12-21 19:00).
 TEST_P(Flippers, TorqueLimitBoundsWhatTheFlippersLift) {
   auto pressDown = [&](double max_torque, bool* saturated) {
     RobotConfig robot = test::flipperRobot();
@@ -66,12 +69,11 @@ TEST_P(Flippers, TorqueLimitBoundsWhatTheFlippersLift) {
     return sim.chassisPose().translation().z() - z0;
   };
   bool saturated_weak = false, saturated_strong = false;
-  // Carrying a quarter of the ~37 kg robot on a 0.29 m flipper takes about 26 N m flat out.
   const double weak = pressDown(10.0, &saturated_weak);
-  const double strong =
-      pressDown(test::flipperRobot().vehicle.flipper.max_torque, &saturated_strong);
-  std::printf("%s: lifted %.3f m at 10 N m, %.3f m at the default torque\n",
-              toString(GetParam()).c_str(), weak, strong);
+  const double enough = 1.5 * test::flipperRobot().vehicle.flipper.max_torque;
+  const double strong = pressDown(enough, &saturated_strong);
+  std::printf("%s: lifted %.3f m at 10 N m, %.3f m at %.0f N m\n", toString(GetParam()).c_str(),
+              weak, strong, enough);
   EXPECT_LT(weak, 0.01);
   EXPECT_TRUE(saturated_weak);
   EXPECT_GT(strong, 0.1);
