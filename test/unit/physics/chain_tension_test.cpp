@@ -44,8 +44,8 @@ void expectPretensionCarried(const RobotConfig& robot) {
 }
 
 // The shipped robot's spring tensioners (350 N main, 200 N flippers on springs of 10 000 /
-// 3 000 N/m, links seated on their pitch line, idlers stopped at their built positions):
-// 289-298 N and 165-184 N settled (the bounds 280 / 160).
+// 3 000 N/m, links seated on their pitch line, idlers stopped 3 mm inside their built
+// positions): 353-354 N and 199-201 N settled with the loop blocks (the bounds 280 / 160).
 TEST(ChainTension, SettledOnFlatTheChainCarriesThePretension) {
   expectPretensionCarried(test::flipperRobot());
 }

@@ -185,8 +185,8 @@ TEST(FlipperClimbing, SurfaceScannedWorldsAsClean) {
   ramp(ModelType::kSurface, 45.0, false, kScanned);
 }
 
-// The chain model (6 substeps of 20 sweeps, chain ERP 0.95, loops projected past 2.5 mm) takes
-// the staircase both ways, the step, the ramp, the 0.3 m gap and the negatives.
+// The chain model (4 substeps of 20 loop-block sweeps, chain ERP 0.95, loops projected past
+// 2.5 mm) takes the staircase both ways, the step, the ramp, the 0.3 m gap and the negatives.
 TEST(FlipperClimbing, ChainStairsUp) {
   stairsUp(ModelType::kChain);
 }
