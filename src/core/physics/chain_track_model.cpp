@@ -160,8 +160,8 @@ void ChainTrackModel::addInnerStops() {
   for (const LoopPair& pair : pairs_) {
     for (const Loop& loop : pair.loop) {
       if (!loop.tensioner || dJointGetType(loop.tensioner) != dJointTypeHinge2) continue;
-      const double travel = travelOf(loop) + kInnerStopClearance;
-      if (travel >= 0.0) continue;
+      const double past_stop = -(travelOf(loop) + kInnerStopClearance);  // m inside the stop
+      if (past_stop <= 0.0) continue;
       const Eigen::Vector3d n = bodyRotation(loop.carrier) * loop.tensioner_axis;
       const dReal* at = dBodyGetPosition(loop.idler);
       // Normal along the travel into the idler (body 1): the row only pushes it out, and
@@ -173,7 +173,7 @@ void ChainTrackModel::addInnerStops() {
         contact.geom.pos[i] = at[i];
         contact.geom.normal[i] = n[i];
       }
-      contact.geom.depth = -travel;
+      contact.geom.depth = past_stop;
       world_.addContactJoint(contact, loop.idler, loop.carrier);
     }
   }
