@@ -92,8 +92,8 @@ class WorldStepper {
   std::unordered_map<dBodyID, int> index_;
   std::vector<LoopSpec> loops_;
   std::vector<Joint> joints_;
-  int first_loop_joint_ =
-      0;  ///< joints_ index of the first loop hinge; the rest follow, loop-major
+  /// joints_ index of the first loop hinge; the rest follow, loop-major.
+  int first_loop_joint_ = 0;
   int sweeps_;
   double h_ = 0.0, fps_ = 0.0, erp_ = 0.0, cfm_ = 0.0;
   double surface_layer_ = 0.0, max_correcting_vel_ = 0.0;  ///< the world's, read per step

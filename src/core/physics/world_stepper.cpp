@@ -91,10 +91,11 @@ WorldStepper::WorldStepper(dWorldID world, const std::vector<dBodyID>& bodies,
     const Eigen::Matrix3d r1 = bodyRotation(dJointGetBody(j.id, 0));
     const Eigen::Matrix3d r2 =
         j.b2 >= 0 ? bodyRotation(dJointGetBody(j.id, 1)) : Eigen::Matrix3d::Identity();
+    const Eigen::Vector3d p1 = bodyPosition(dJointGetBody(j.id, 0));
     const Eigen::Vector3d p2 =
         j.b2 >= 0 ? bodyPosition(dJointGetBody(j.id, 1)) : Eigen::Vector3d::Zero();
     if (j.type == dJointTypeFixed) {
-      j.rel_pos = r1.transpose() * (bodyPosition(dJointGetBody(j.id, 0)) - p2);
+      j.rel_pos = r1.transpose() * (p1 - p2);
       j.rel_rot = Eigen::Quaterniond(r2.transpose() * r1).normalized();
     } else if (j.type == dJointTypeHinge) {
       dVector3 a;
@@ -116,7 +117,6 @@ WorldStepper::WorldStepper(dWorldID world, const std::vector<dBodyID>& bodies,
       dJointGetPRAnchor(j.id, a);
       dJointGetPRAxis1(j.id, p);
       dJointGetPRAxis2(j.id, r);
-      const Eigen::Vector3d p1 = bodyPosition(dJointGetBody(j.id, 0));
       j.anchor2 = r2.transpose() * (vec(a) - p2);
       j.rel_pos = r1.transpose() * (vec(a) + dJointGetPRPosition(j.id) * vec(p) - p1);
       j.axis2 = r2.transpose() * vec(r);
@@ -270,11 +270,10 @@ void WorldStepper::addLimitMotor(int owner, const Joint& j, const Eigen::Vector3
   if (limit && lo == hi) powered = false;
   joint_rows_[owner] = slot;  // the row keeps its key whether the joint's other rows are there
   RowSolver::Row& r = addRow(owner, j.b1, j.b2);
-  // A linear row acts at the point halfway between the bodies, as ODE's: no torque couple.
-  const Eigen::Vector3d ltd = linear && j.b2 >= 0
-                                  ? (0.5 * (position(j.b2) - position(j.b1))).cross(axis)
-                                  : Eigen::Vector3d::Zero();
   if (linear) {
+    // A linear row acts at the point halfway between the bodies, as ODE's: no torque couple.
+    const Eigen::Vector3d ltd =
+        j.b2 >= 0 ? (0.5 * (position(j.b2) - position(j.b1))).cross(axis) : Eigen::Vector3d::Zero();
     r.l1 = axis;
     r.a1 = ltd;
     if (j.b2 >= 0) {
@@ -297,19 +296,13 @@ void WorldStepper::addLimitMotor(int owner, const Joint& j, const Eigen::Vector3
       double fm = fmax;
       if (vel > 0.0 || (vel == 0.0 && limit == 2)) fm = -fm;
       if ((limit == 1 && vel > 0.0) || (limit == 2 && vel < 0.0)) fm *= param(dParamFudgeFactor);
-      const Eigen::Vector3d t = fm * axis;
-      if (linear) {
-        const Eigen::Vector3d c = -fm * ltd;
-        dBodyAddForce(bodies_[j.b1], -t.x(), -t.y(), -t.z());
-        dBodyAddTorque(bodies_[j.b1], c.x(), c.y(), c.z());
-        if (j.b2 >= 0) {
-          dBodyAddForce(bodies_[j.b2], t.x(), t.y(), t.z());
-          dBodyAddTorque(bodies_[j.b2], c.x(), c.y(), c.z());
-        }
-      } else {
-        dBodyAddTorque(bodies_[j.b1], -t.x(), -t.y(), -t.z());
-        if (j.b2 >= 0) dBodyAddTorque(bodies_[j.b2], t.x(), t.y(), t.z());
-      }
+      // That is -fm along the row's own Jacobian, on each body.
+      const auto push = [&](int b, const Eigen::Vector3d& l, const Eigen::Vector3d& a) {
+        if (linear) dBodyAddForce(bodies_[b], -fm * l.x(), -fm * l.y(), -fm * l.z());
+        dBodyAddTorque(bodies_[b], -fm * a.x(), -fm * a.y(), -fm * a.z());
+      };
+      push(j.b1, r.l1, r.a1);
+      if (j.b2 >= 0) push(j.b2, r.l2, r.a2);
     }
   }
   if (limit) {
